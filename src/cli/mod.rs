@@ -1,0 +1,40 @@
+//! Command-line arguments and dispatch.
+
+mod solve;
+
+use clap::{Parser, Subcommand};
+
+/// Tendon-aware grasp quality (Fu & Pollard, IROS 2006) and grasp synthesis.
+#[derive(Debug, Parser)]
+#[command(name = "tendongrasp", version, about, long_about = None)]
+pub struct Cli {
+    #[command(subcommand)]
+    command: Command,
+}
+
+#[derive(Debug, Subcommand)]
+enum Command {
+    /// Solve a raw metric problem file: the largest wrench along each task wrench, and Q.
+    Solve(solve::SolveArgs),
+}
+
+/// Runs the parsed command.
+pub fn run(cli: Cli) -> anyhow::Result<()> {
+    match cli.command {
+        Command::Solve(args) => solve::run(args),
+    }
+}
+
+/// Replaces Rust's panic output (a message and a backtrace hint) with a short report: a panic is
+/// a bug in this program, never the user's fault.
+pub fn install_panic_message() {
+    std::panic::set_hook(Box::new(|info| {
+        let location = info
+            .location()
+            .map(|l| format!(" at {}:{}", l.file(), l.line()))
+            .unwrap_or_default();
+        eprintln!(
+            "error: internal error{location}; please report it with the input that caused it"
+        );
+    }));
+}

@@ -1,0 +1,9 @@
+//! File formats read and written by the tool: the raw metric problem and the metric result.
+
+mod error;
+mod problem_file;
+mod result_json;
+
+pub use error::FormatError;
+pub use problem_file::{parse_problem, read_problem, ProblemSpec, MAX_PROBLEM_FILE_BYTES};
+pub use result_json::quality_json;

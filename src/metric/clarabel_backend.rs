@@ -1,0 +1,231 @@
+//! The direction LP (or SOCP, for exact cones) solved with the interior-point solver clarabel.
+//!
+//! The problem is assembled once per grasp in clarabel's form `min qᵀx  s.t.  A x + s = b,
+//! s ∈ K` with `q = −e_α`; each direction only overwrites the six entries of the α column
+//! (`−s` in the wrench rows) through `update_A`, so the sparsity pattern, the equilibration and
+//! the symbolic factorisation are reused.
+
+use super::error::MetricError;
+use super::layout::{VariableLayout, ALPHA};
+use super::parametrisation::{ForceSet, PyramidForm};
+use super::problem::Problem;
+use super::solution::{unbounded_message, DirectionSolution, DirectionStatus};
+use super::DirectionSolver;
+use clarabel::algebra::CscMatrix;
+use clarabel::solver::{
+    DefaultSettings, DefaultSettingsBuilder, DefaultSolver, IPSolver, SolverStatus, SupportedConeT,
+};
+use nalgebra::Vector6;
+
+/// Interior-point back end: exact pyramids, cones and soft contacts.
+pub struct ClarabelSolver {
+    solver: DefaultSolver<f64>,
+    layout: VariableLayout,
+    has_transmission: bool,
+}
+
+/// Clarabel settings chosen for these small, dense, well-scaled problems:
+/// - presolve off and structural zeros kept: `update_A` is refused after presolve has reduced the
+///   problem or zeros were dropped, and the α column can hold exact zeros for some directions;
+/// - iterative refinement off: it roughly halves the time per solve on these sizes and the
+///   direct LDLᵀ solve is accurate enough here (measured: no loss of agreement with a simplex);
+/// - tolerances 1e-10 instead of 1e-8: α then agrees with an exact simplex to about 1e-8
+///   relative (default tolerances give ~1e-6) for about 10 % more time, which the metric's
+///   comparisons (pyramid vs cone, backend vs backend) need;
+/// - equilibration on (defaults): moment arms (mm), forces (N) and lever arms differ by orders
+///   of magnitude;
+/// - single thread and no output: the metric runs inside a parallel search loop.
+fn settings() -> DefaultSettings<f64> {
+    DefaultSettingsBuilder::default()
+        .verbose(false)
+        .presolve_enable(false)
+        .input_sparse_dropzeros(false)
+        .iterative_refinement_enable(false)
+        .tol_gap_abs(1e-10)
+        .tol_gap_rel(1e-10)
+        .tol_feas(1e-10)
+        .tol_ktratio(1e-8)
+        .max_iter(200)
+        .max_threads(1)
+        .build()
+        .expect("static clarabel settings are valid")
+}
+
+/// Sparse triplets collected row by row; the rows of each cone are contiguous.
+struct Rows {
+    entries: Vec<(usize, usize, f64)>,
+    b: Vec<f64>,
+}
+
+impl Rows {
+    fn push(&mut self, row: &[(usize, f64)], b: f64) {
+        let r = self.b.len();
+        self.entries
+            .extend(row.iter().filter(|e| e.1 != 0.0).map(|&(c, v)| (r, c, v)));
+        self.b.push(b);
+    }
+}
+
+impl ClarabelSolver {
+    /// Assembles `problem` (pyramids in `form`) for repeated direction solves.
+    pub fn new(problem: &Problem, form: PyramidForm) -> Result<Self, MetricError> {
+        let layout = VariableLayout::new(problem, form);
+        let n = layout.len;
+        let eq = layout.equality_matrix(problem);
+        let mut rows = Rows {
+            entries: Vec::new(),
+            b: Vec::new(),
+        };
+        // Zero cone: wrench and joint rows. The α column's wrench entries are kept explicitly
+        // (six of them, in rows 0..6) and set to a generic direction so that the equilibration
+        // sees a dense column; each solve overwrites them.
+        let generic = -1.0 / 6f64.sqrt();
+        for r in 0..eq.nrows() {
+            let mut row: Vec<(usize, f64)> = (1..n).map(|c| (c, eq[(r, c)])).collect();
+            if r < 6 {
+                rows.entries.push((r, ALPHA, generic));
+            }
+            row.retain(|e| e.1 != 0.0);
+            rows.push(&row, 0.0);
+        }
+        let zero_rows = rows.b.len();
+        // Nonnegative cone (b − A x ≥ 0).
+        for (j, p) in layout.params.iter().enumerate() {
+            let o = layout.force_offset[j];
+            let contact = &problem.contacts()[j];
+            match &p.set {
+                ForceSet::Nonnegative => {
+                    for k in 0..p.dim() {
+                        rows.push(&[(o + k, -1.0)], 0.0);
+                    }
+                }
+                ForceSet::Facets(g) => {
+                    for gk in g {
+                        rows.push(&[(o, -gk.x), (o + 1, -gk.y), (o + 2, -gk.z)], 0.0);
+                    }
+                }
+                ForceSet::Cone { .. } => {}
+            }
+            let normal: Vec<(usize, f64)> = p
+                .normal_row()
+                .iter()
+                .enumerate()
+                .map(|(k, &v)| (o + k, v))
+                .collect();
+            if let Some(cap) = contact.max_normal_force {
+                rows.push(&normal, cap);
+            }
+            if let Some(t) = layout.torsion_index[j] {
+                let gamma = contact.torsional_friction;
+                for sign in [1.0, -1.0] {
+                    let mut row: Vec<_> = normal.iter().map(|&(c, v)| (c, -gamma * v)).collect();
+                    row.push((t, sign));
+                    rows.push(&row, 0.0);
+                }
+            }
+        }
+        if let Some(t) = problem.transmission() {
+            let act = &t.actuation;
+            for i in 0..act.matrix.ncols() {
+                let col = layout.activation_offset + i;
+                rows.push(&[(col, 1.0)], act.upper[i]);
+                rows.push(&[(col, -1.0)], -act.lower[i]);
+            }
+        }
+        let nonneg_rows = rows.b.len() - zero_rows;
+        // Second-order cones: (μ n·f, t1·f, t2·f) ∈ SOC for exact-cone contacts.
+        let mut soc = 0;
+        for (j, p) in layout.params.iter().enumerate() {
+            if let ForceSet::Cone { friction, frame } = &p.set {
+                let o = layout.force_offset[j];
+                for (scale, axis) in [(*friction, frame.normal), (1.0, frame.t1), (1.0, frame.t2)] {
+                    let v = axis * -scale;
+                    rows.push(&[(o, v.x), (o + 1, v.y), (o + 2, v.z)], 0.0);
+                }
+                soc += 1;
+            }
+        }
+
+        let m = rows.b.len();
+        let a = to_csc(m, n, rows.entries);
+        let mut cones = vec![SupportedConeT::ZeroConeT(zero_rows)];
+        if nonneg_rows > 0 {
+            cones.push(SupportedConeT::NonnegativeConeT(nonneg_rows));
+        }
+        cones.extend((0..soc).map(|_| SupportedConeT::SecondOrderConeT(3)));
+        let p = CscMatrix::zeros((n, n));
+        let mut q = vec![0.0; n];
+        q[ALPHA] = -1.0;
+        let solver = DefaultSolver::new(&p, &q, &a, &rows.b, &cones, settings())
+            .map_err(|e| MetricError::Solver(e.to_string()))?;
+        Ok(ClarabelSolver {
+            solver,
+            layout,
+            has_transmission: problem.transmission().is_some(),
+        })
+    }
+}
+
+/// Indices in `A.nzval` of the α column's six wrench-row entries: column 0 comes first and holds
+/// exactly those entries, sorted by row.
+const ALPHA_ENTRIES: [usize; 6] = [0, 1, 2, 3, 4, 5];
+
+/// Builds a CSC matrix from triplets at distinct positions.
+fn to_csc(m: usize, n: usize, mut entries: Vec<(usize, usize, f64)>) -> CscMatrix<f64> {
+    entries.sort_by_key(|&(r, c, _)| (c, r));
+    let mut colptr = vec![0; n + 1];
+    for &(_, c, _) in &entries {
+        colptr[c + 1] += 1;
+    }
+    for c in 0..n {
+        colptr[c + 1] += colptr[c];
+    }
+    let rowval = entries.iter().map(|e| e.0).collect();
+    let nzval = entries.iter().map(|e| e.2).collect();
+    CscMatrix::new(m, n, colptr, rowval, nzval)
+}
+
+impl DirectionSolver for ClarabelSolver {
+    fn solve_direction(&mut self, s: &Vector6<f64>) -> DirectionSolution {
+        let values: Vec<f64> = s.iter().map(|v| -v).collect();
+        if let Err(e) = self
+            .solver
+            .update_A(&std::iter::zip(ALPHA_ENTRIES.iter(), values.iter()))
+        {
+            return DirectionSolution::without_optimum(
+                DirectionStatus::Failed,
+                format!("clarabel refused the direction update: {e}"),
+            );
+        }
+        self.solver.solve();
+        let sol = &self.solver.solution;
+        let x = &sol.x;
+        match sol.status {
+            SolverStatus::Solved | SolverStatus::AlmostSolved => DirectionSolution {
+                status: DirectionStatus::Optimal,
+                alpha: Some(x[ALPHA]),
+                contact_forces: self.layout.contact_forces(x),
+                torsional_moments: self.layout.torsional_moments(x),
+                activations: self.layout.activations(x),
+                message: None,
+            },
+            SolverStatus::DualInfeasible | SolverStatus::AlmostDualInfeasible => {
+                let ray = self.layout.contact_forces(x);
+                DirectionSolution::without_optimum(
+                    DirectionStatus::Unbounded,
+                    unbounded_message(&ray, self.has_transmission),
+                )
+            }
+            SolverStatus::PrimalInfeasible | SolverStatus::AlmostPrimalInfeasible => {
+                DirectionSolution::without_optimum(
+                    DirectionStatus::Infeasible,
+                    "infeasible: the activation bounds force joint torques that no contact force can balance".into(),
+                )
+            }
+            other => DirectionSolution::without_optimum(
+                DirectionStatus::Failed,
+                format!("clarabel stopped without a solution: {other:?}"),
+            ),
+        }
+    }
+}

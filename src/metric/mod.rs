@@ -1,0 +1,66 @@
+//! The grasp quality metric of Fu & Pollard (IROS 2006) for tendon-driven hands.
+//!
+//! A task is a set of wrenches `t_1..t_n` (the vertices of a polytope in wrench space). For each
+//! `t_i`, with `s_i = t_i/‖t_i‖`, one linear program finds the largest wrench `α s_i` the hand can
+//! apply to the object:
+//!
+//! ```text
+//! maximise α  s.t.  Σ_j W_j f_j = α s_i          W_j = [I; [p_j − o]×]  (grasp matrix G)
+//!                   Jᵀ f = M a                     joint equilibrium, M = moment arms × max forces
+//!                   f_j ∈ friction set of contact j (pyramid, cone; soft: |τ_n| ≤ γ f_n)
+//!                   f_n,j ≤ N_j (optional)          lower ≤ a ≤ upper
+//! ```
+//!
+//! and the quality is `Q = min_i α_i/‖t_i‖` (`Q ≥ 1`: the hand can do the task). Without `J` and
+//! `M` it is the abstract model of identical, independent contacts.
+//!
+//! A [`Problem`] is built once per grasp; a [`DirectionSolver`] is built from it once and solved
+//! for many directions; [`evaluate_quality`] runs the task.
+
+mod clarabel_backend;
+mod contact;
+mod error;
+mod friction;
+pub mod instances;
+mod layout;
+mod parametrisation;
+mod problem;
+mod quality;
+mod residual;
+mod solution;
+
+pub use clarabel_backend::ClarabelSolver;
+pub use contact::{default_tangent, Contact, ContactFrame};
+pub use error::MetricError;
+pub use friction::{pyramid_edges, pyramid_facet_normals, FrictionModel, MAX_PYRAMID_SIDES};
+pub use parametrisation::PyramidForm;
+pub use problem::{check_task_wrench, Actuation, Problem, Transmission, UNIT_NORMAL_TOLERANCE};
+pub use quality::{evaluate_quality, DirectionOutcome, Quality};
+pub use residual::constraint_violation;
+pub use solution::{DirectionSolution, DirectionStatus};
+
+use nalgebra::Vector6;
+
+/// A solver of the direction LP for one grasp, re-solved for many task directions.
+pub trait DirectionSolver {
+    /// Maximises α along the unit direction `s`.
+    fn solve_direction(&mut self, s: &Vector6<f64>) -> DirectionSolution;
+}
+
+/// The solver back ends.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum Backend {
+    /// clarabel's interior-point method (pyramids, cones, soft contacts).
+    #[default]
+    Clarabel,
+}
+
+/// Builds the direction solver of `backend` for `problem`.
+pub fn direction_solver(
+    problem: &Problem,
+    backend: Backend,
+) -> Result<Box<dyn DirectionSolver>, MetricError> {
+    match backend {
+        Backend::Clarabel => Ok(Box::new(ClarabelSolver::new(problem, PyramidForm::Facets)?)),
+    }
+}

@@ -1,0 +1,344 @@
+//! The data of one grasp's metric problem: contacts, hand transmission, friction model.
+
+use super::contact::Contact;
+use super::error::MetricError;
+use super::friction::{FrictionModel, MAX_PYRAMID_SIDES};
+use nalgebra::{DMatrix, DVector, Matrix3, Vector3, Vector6};
+
+/// Tolerance on the length of a contact normal: `| ‖n‖ − 1 | ≤ 1e-6`.
+pub const UNIT_NORMAL_TOLERANCE: f64 = 1e-6;
+
+/// The actuators of a hand: joint torque `τ = M a` for activations `lower ≤ a ≤ upper`.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Actuation {
+    /// `M`, joints × actuators: joint torque per unit activation (moment arm × maximum force for a
+    /// tendon, gear × maximum force for a joint motor), N·m.
+    pub matrix: DMatrix<f64>,
+    /// Lower activation bounds (0 for a tendon that can only pull, −1 for a bidirectional motor).
+    pub lower: DVector<f64>,
+    /// Upper activation bounds.
+    pub upper: DVector<f64>,
+}
+
+impl Actuation {
+    /// Tendons that can only pull: `0 ≤ a ≤ 1` for every column of `matrix`.
+    pub fn pulling(matrix: DMatrix<f64>) -> Self {
+        let n = matrix.ncols();
+        Actuation {
+            matrix,
+            lower: DVector::zeros(n),
+            upper: DVector::from_element(n, 1.0),
+        }
+    }
+}
+
+/// How contact forces reach the actuators: joint equilibrium `Jᵀ f = M a`.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Transmission {
+    /// Contact Jacobian `J`: for each contact in order, 3 rows (world velocity of the contact point
+    /// on the finger per unit joint velocity) and, for a soft contact, 1 more row (the finger
+    /// body's angular velocity along the contact normal). Columns are joints.
+    pub jacobian: DMatrix<f64>,
+    /// The actuators acting on those joints.
+    pub actuation: Actuation,
+}
+
+/// One grasp's metric problem, validated: every later solve can assume its invariants.
+///
+/// For task direction `s` (unit 6-vector) the problem is
+///
+/// ```text
+/// maximise α  s.t.  Σ_j W_j f_j + Σ_soft [0; n_j] τ_j = α s,    W_j = [I; [p_j − o]×]
+///                   Jᵀ [f; τ] = M a,      lower ≤ a ≤ upper      (with a transmission)
+///                   f_j in contact j's friction set, |τ_j| ≤ γ_j f_n,j,  f_n,j ≤ N_j
+/// ```
+///
+/// Without a transmission it is the abstract contact model of identical, independent contacts.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Problem {
+    contacts: Vec<Contact>,
+    wrench_origin: Vector3<f64>,
+    friction_model: FrictionModel,
+    transmission: Option<Transmission>,
+}
+
+fn check_finite3(field: &str, v: &Vector3<f64>) -> Result<(), MetricError> {
+    if v.iter().all(|x| x.is_finite()) {
+        Ok(())
+    } else {
+        Err(MetricError::invalid(field, "must be 3 finite numbers"))
+    }
+}
+
+impl Problem {
+    /// Validates and builds a problem.
+    ///
+    /// Errors name the field: at least one contact; finite positions; unit normals
+    /// (`| ‖n‖ − 1 | ≤ 1e-6`); tangents not parallel to the normal; μ ≥ 0, γ ≥ 0, N > 0; pyramid
+    /// sides in `3..=1024`; a Jacobian with `Σ (3 + soft_j)` rows; an actuation matrix with one row
+    /// per joint; activation bounds of matching length with `lower ≤ upper`; all numbers finite.
+    pub fn new(
+        contacts: Vec<Contact>,
+        wrench_origin: Vector3<f64>,
+        friction_model: FrictionModel,
+        transmission: Option<Transmission>,
+    ) -> Result<Self, MetricError> {
+        check_finite3("wrench_origin", &wrench_origin)?;
+        if let FrictionModel::Pyramid { sides } = friction_model {
+            if !(3..=MAX_PYRAMID_SIDES).contains(&sides) {
+                return Err(MetricError::invalid(
+                    "pyramid_sides",
+                    format!("must be between 3 and {MAX_PYRAMID_SIDES}, got {sides} (use the exact cone for a finer model)"),
+                ));
+            }
+        }
+        if contacts.is_empty() {
+            return Err(MetricError::invalid(
+                "contacts",
+                "at least one contact is required",
+            ));
+        }
+        for (j, c) in contacts.iter().enumerate() {
+            Self::check_contact(j, c)?;
+        }
+        let problem = Problem {
+            contacts,
+            wrench_origin,
+            friction_model,
+            transmission,
+        };
+        if let Some(t) = &problem.transmission {
+            problem.check_transmission(t)?;
+        }
+        Ok(problem)
+    }
+
+    fn check_contact(j: usize, c: &Contact) -> Result<(), MetricError> {
+        let field = |name: &str| format!("contacts[{j}].{name}");
+        check_finite3(&field("position"), &c.position)?;
+        check_finite3(&field("normal"), &c.normal)?;
+        let len = c.normal.norm();
+        if (len - 1.0).abs() > UNIT_NORMAL_TOLERANCE {
+            return Err(MetricError::invalid(
+                field("normal"),
+                format!("must be a unit vector (length {len:.9}; tolerance 1e-6): normalise it"),
+            ));
+        }
+        if let Some(t) = c.tangent {
+            check_finite3(&field("tangent"), &t)?;
+            let projected = t - c.normal * c.normal.dot(&t);
+            if projected.norm() <= 1e-9 * t.norm().max(1e-300) || t.norm() == 0.0 {
+                return Err(MetricError::invalid(
+                    field("tangent"),
+                    "must not be zero or parallel to the normal",
+                ));
+            }
+        }
+        if !(c.friction.is_finite() && c.friction >= 0.0) {
+            return Err(MetricError::invalid(
+                field("friction"),
+                format!("must be a finite number ≥ 0, got {}", c.friction),
+            ));
+        }
+        if !(c.torsional_friction.is_finite() && c.torsional_friction >= 0.0) {
+            return Err(MetricError::invalid(
+                field("torsional_friction"),
+                format!(
+                    "must be a finite number ≥ 0 (metres), got {}",
+                    c.torsional_friction
+                ),
+            ));
+        }
+        if let Some(n) = c.max_normal_force {
+            if !(n.is_finite() && n > 0.0) {
+                return Err(MetricError::invalid(
+                    field("max_normal_force"),
+                    format!("must be a finite number > 0 (newtons), got {n}"),
+                ));
+            }
+        }
+        Ok(())
+    }
+
+    fn check_transmission(&self, t: &Transmission) -> Result<(), MetricError> {
+        let rows = self.jacobian_row_count();
+        let j = &t.jacobian;
+        if j.nrows() != rows {
+            return Err(MetricError::invalid(
+                "jacobian",
+                format!(
+                    "must have {rows} rows (3 per contact, plus 1 per soft contact), got {}",
+                    j.nrows()
+                ),
+            ));
+        }
+        if j.ncols() == 0 {
+            return Err(MetricError::invalid(
+                "jacobian",
+                "must have at least one joint column",
+            ));
+        }
+        if j.iter().any(|x| !x.is_finite()) {
+            return Err(MetricError::invalid(
+                "jacobian",
+                "all entries must be finite numbers",
+            ));
+        }
+        let a = &t.actuation;
+        if a.matrix.nrows() != j.ncols() {
+            return Err(MetricError::invalid(
+                "actuation.matrix",
+                format!(
+                    "must have one row per joint ({} jacobian columns), got {} rows",
+                    j.ncols(),
+                    a.matrix.nrows()
+                ),
+            ));
+        }
+        if a.matrix.iter().any(|x| !x.is_finite()) {
+            return Err(MetricError::invalid(
+                "actuation.matrix",
+                "all entries must be finite numbers",
+            ));
+        }
+        let n = a.matrix.ncols();
+        for (name, bound) in [("actuation.lower", &a.lower), ("actuation.upper", &a.upper)] {
+            if bound.len() != n {
+                return Err(MetricError::invalid(
+                    name,
+                    format!(
+                        "must have one entry per actuator ({n}), got {}",
+                        bound.len()
+                    ),
+                ));
+            }
+            if bound.iter().any(|x| !x.is_finite()) {
+                return Err(MetricError::invalid(
+                    name,
+                    "all entries must be finite numbers",
+                ));
+            }
+        }
+        if let Some(i) = (0..n).find(|&i| a.lower[i] > a.upper[i]) {
+            return Err(MetricError::invalid(
+                format!("actuation.lower[{i}]"),
+                format!(
+                    "{} exceeds actuation.upper[{i}] = {}",
+                    a.lower[i], a.upper[i]
+                ),
+            ));
+        }
+        Ok(())
+    }
+
+    /// The contacts, in order.
+    pub fn contacts(&self) -> &[Contact] {
+        &self.contacts
+    }
+
+    /// The point `o` about which wrench torques are taken.
+    pub fn wrench_origin(&self) -> Vector3<f64> {
+        self.wrench_origin
+    }
+
+    /// The friction model of every contact.
+    pub fn friction_model(&self) -> FrictionModel {
+        self.friction_model
+    }
+
+    /// The hand's transmission, `None` for the abstract contact model.
+    pub fn transmission(&self) -> Option<&Transmission> {
+        self.transmission.as_ref()
+    }
+
+    /// Number of soft-finger contacts.
+    pub fn soft_contact_count(&self) -> usize {
+        self.contacts.iter().filter(|c| c.is_soft()).count()
+    }
+
+    /// Rows of the contact Jacobian: 3 per contact plus 1 per soft contact.
+    pub fn jacobian_row_count(&self) -> usize {
+        3 * self.contacts.len() + self.soft_contact_count()
+    }
+
+    /// Number of joints (0 without a transmission).
+    pub fn dof(&self) -> usize {
+        self.transmission.as_ref().map_or(0, |t| t.jacobian.ncols())
+    }
+
+    /// Number of actuators (0 without a transmission).
+    pub fn actuator_count(&self) -> usize {
+        self.transmission
+            .as_ref()
+            .map_or(0, |t| t.actuation.matrix.ncols())
+    }
+
+    /// The first Jacobian row of each contact (its soft row, if any, follows its 3 force rows).
+    pub fn jacobian_row_offsets(&self) -> Vec<usize> {
+        let mut offsets = Vec::with_capacity(self.contacts.len());
+        let mut row = 0;
+        for c in &self.contacts {
+            offsets.push(row);
+            row += 3 + usize::from(c.is_soft());
+        }
+        offsets
+    }
+
+    /// Contact j's force-to-wrench map `W_j = [I; [p_j − o]×]` (6 × 3): the wrench about `o` of a
+    /// force applied at `p_j`.
+    pub fn wrench_map(&self, j: usize) -> nalgebra::Matrix6x3<f64> {
+        let r = self.contacts[j].position - self.wrench_origin;
+        let mut w = nalgebra::Matrix6x3::zeros();
+        w.fixed_view_mut::<3, 3>(0, 0)
+            .copy_from(&Matrix3::identity());
+        w.fixed_view_mut::<3, 3>(3, 0).copy_from(&r.cross_matrix());
+        w
+    }
+
+    /// The wrench about `o` of a torsional moment τ_n at soft contact j: `[0; n_j]` per unit τ.
+    pub fn torsion_wrench(&self, j: usize) -> Vector6<f64> {
+        let n = self.contacts[j].normal;
+        Vector6::new(0.0, 0.0, 0.0, n.x, n.y, n.z)
+    }
+
+    /// A copy of this problem with every actuator's torque scaled by `k` (for tests of scaling).
+    pub fn with_actuation_scaled(&self, k: f64) -> Result<Self, MetricError> {
+        let mut p = self.clone();
+        if let Some(t) = p.transmission.as_mut() {
+            t.actuation.matrix *= k;
+        }
+        Problem::new(
+            p.contacts,
+            p.wrench_origin,
+            p.friction_model,
+            p.transmission,
+        )
+    }
+
+    /// A copy of this problem with another friction model.
+    pub fn with_friction_model(&self, model: FrictionModel) -> Result<Self, MetricError> {
+        Problem::new(
+            self.contacts.clone(),
+            self.wrench_origin,
+            model,
+            self.transmission.clone(),
+        )
+    }
+}
+
+/// A task wrench `t = [f; τ]` (N, N·m), validated to be finite and non-zero.
+pub fn check_task_wrench(i: usize, t: &Vector6<f64>) -> Result<(), MetricError> {
+    if t.iter().any(|x| !x.is_finite()) {
+        return Err(MetricError::invalid(
+            format!("task[{i}]"),
+            "all entries must be finite numbers",
+        ));
+    }
+    if t.norm() == 0.0 {
+        return Err(MetricError::invalid(
+            format!("task[{i}]"),
+            "a task wrench must not be zero (it has no direction)",
+        ));
+    }
+    Ok(())
+}
