@@ -8,12 +8,12 @@ use thiserror::Error;
 #[derive(Debug, Error)]
 pub enum FormatError {
     /// The file could not be opened or read.
-    #[error("{path}: cannot read the file: {source}")]
+    #[error("{path}: cannot read the file: {cause}")]
     Io {
         /// The file.
         path: PathBuf,
         /// The system's reason.
-        source: std::io::Error,
+        cause: std::io::Error,
     },
     /// The file is larger than any valid file of its kind.
     #[error("{path}: the file is {size} bytes, more than the limit of {limit} bytes for this kind of file")]
@@ -40,11 +40,11 @@ pub enum FormatError {
         column: usize,
     },
     /// The values are well formed but out of their domain.
-    #[error("{path}: {source}")]
+    #[error("{path}: {cause}")]
     Invalid {
         /// The file.
         path: PathBuf,
         /// Which field and why.
-        source: MetricError,
+        cause: MetricError,
     },
 }

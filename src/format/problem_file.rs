@@ -92,9 +92,9 @@ pub fn read_problem(path: &Path) -> Result<ProblemSpec, FormatError> {
 
 /// Reads a text file of at most `limit` bytes.
 pub(crate) fn read_limited(path: &Path, limit: u64) -> Result<String, FormatError> {
-    let io = |source| FormatError::Io {
+    let io = |cause| FormatError::Io {
         path: path.to_path_buf(),
-        source,
+        cause,
     };
     let file = std::fs::File::open(path).map_err(io)?;
     let mut text = String::new();
@@ -142,9 +142,9 @@ impl ParseFailure {
                 line,
                 column,
             },
-            ParseFailure::Invalid(source) => FormatError::Invalid {
+            ParseFailure::Invalid(cause) => FormatError::Invalid {
                 path: path.to_path_buf(),
-                source,
+                cause,
             },
         }
     }
@@ -174,10 +174,13 @@ pub(crate) fn deserialize_json<T: serde::de::DeserializeOwned>(
         let inner = e.into_inner();
         let message = inner.to_string();
         // serde_json appends " at line L column C"; keep the message itself.
-        let message = match message.rfind(" at line ") {
+        let mut message = match message.rfind(" at line ") {
             Some(i) => message[..i].to_string(),
             None => message,
         };
+        if message == "expected value" {
+            message += " (JSON has no NaN or Infinity: write a finite number)";
+        }
         ParseFailure::Syntax {
             field,
             message,
