@@ -27,6 +27,7 @@ mod parametrisation;
 mod problem;
 mod quality;
 mod residual;
+mod simplex;
 mod solution;
 
 pub use clarabel_backend::ClarabelSolver;
@@ -37,6 +38,7 @@ pub use parametrisation::PyramidForm;
 pub use problem::{check_task_wrench, Actuation, Problem, Transmission, UNIT_NORMAL_TOLERANCE};
 pub use quality::{evaluate_quality, DirectionOutcome, Quality};
 pub use residual::constraint_violation;
+pub use simplex::{SimplexSolver, SimplexStats};
 pub use solution::{DirectionSolution, DirectionStatus};
 
 use nalgebra::Vector6;
@@ -50,8 +52,12 @@ pub trait DirectionSolver {
 /// The solver back ends.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
 pub enum Backend {
-    /// clarabel's interior-point method (pyramids, cones, soft contacts).
+    /// The simplex for pyramid problems, clarabel for exact cones.
     #[default]
+    Auto,
+    /// The specialised simplex (pyramid friction only).
+    Simplex,
+    /// clarabel's interior-point method (pyramids, cones, soft contacts).
     Clarabel,
 }
 
@@ -60,7 +66,12 @@ pub fn direction_solver(
     problem: &Problem,
     backend: Backend,
 ) -> Result<Box<dyn DirectionSolver>, MetricError> {
+    let pyramid = problem.friction_model() != FrictionModel::Cone;
     match backend {
-        Backend::Clarabel => Ok(Box::new(ClarabelSolver::new(problem, PyramidForm::Facets)?)),
+        Backend::Simplex => Ok(Box::new(SimplexSolver::new(problem)?)),
+        Backend::Auto if pyramid => Ok(Box::new(SimplexSolver::new(problem)?)),
+        Backend::Auto | Backend::Clarabel => {
+            Ok(Box::new(ClarabelSolver::new(problem, PyramidForm::Facets)?))
+        }
     }
 }

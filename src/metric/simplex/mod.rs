@@ -1,0 +1,183 @@
+//! The fast exact back end for pyramid problems: a specialised dense bounded-variable simplex.
+//!
+//! The direction LP is written with the pyramid in edge form (`f_j = Σ λ_k e_k`, `λ ≥ 0`) so that
+//! friction and activation limits are bounds, not rows; the only rows are the 6 wrench rows, the
+//! joint rows and one row per normal-force cap (two per soft contact). Between the task
+//! directions of a grasp only the α column changes: the optimal basis of one direction is the
+//! warm start of the next (one eta update of `B⁻¹` for the new column, then a composite phase 1
+//! repairs any infeasibility where it stands). Every optimum passes a residual check; a solve
+//! that fails it, or hits the iteration limit, is handed to clarabel and counted.
+
+mod engine;
+mod lp;
+
+use super::clarabel_backend::ClarabelSolver;
+use super::error::MetricError;
+use super::friction::FrictionModel;
+use super::parametrisation::PyramidForm;
+use super::problem::Problem;
+use super::solution::{unbounded_message, DirectionSolution, DirectionStatus};
+use super::DirectionSolver;
+use engine::{Engine, EngineOutcome};
+use lp::StandardLp;
+use nalgebra::Vector6;
+
+/// Largest accepted relative residual of an optimum before it is recomputed or handed over.
+const RESIDUAL_TOLERANCE: f64 = 1e-8;
+
+/// What the simplex back end did, summed over its solves.
+#[derive(Debug, Clone, Copy, Default, PartialEq, Eq)]
+pub struct SimplexStats {
+    /// Directions solved.
+    pub solves: usize,
+    /// Solves that started from the previous optimal basis.
+    pub warm_starts: usize,
+    /// Starts from the slack/artificial basis.
+    pub cold_starts: usize,
+    /// Basis changes.
+    pub pivots: usize,
+    /// Bound flips without a basis change.
+    pub flips: usize,
+    /// Recomputations of the basis inverse.
+    pub refactorizations: usize,
+    /// Solves handed to clarabel after a failed residual check or iteration limit.
+    pub fallbacks: usize,
+}
+
+/// The simplex back end for one grasp (pyramid friction only).
+pub struct SimplexSolver {
+    problem: Problem,
+    lp: StandardLp,
+    engine: Engine,
+    fallback: Option<ClarabelSolver>,
+    fallbacks: usize,
+    solves: usize,
+    warm_starts: usize,
+    has_transmission: bool,
+}
+
+impl SimplexSolver {
+    /// Builds the LP of `problem`, which must use the friction pyramid.
+    pub fn new(problem: &Problem) -> Result<Self, MetricError> {
+        if problem.friction_model() == FrictionModel::Cone {
+            return Err(MetricError::invalid(
+                "friction_model",
+                "the simplex back end solves pyramid problems only; use clarabel for the exact cone",
+            ));
+        }
+        let lp = StandardLp::new(problem);
+        let engine = Engine::new(&lp);
+        Ok(SimplexSolver {
+            problem: problem.clone(),
+            lp,
+            engine,
+            fallback: None,
+            fallbacks: 0,
+            solves: 0,
+            warm_starts: 0,
+            has_transmission: problem.transmission().is_some(),
+        })
+    }
+
+    /// Counters of the work done so far.
+    pub fn stats(&self) -> SimplexStats {
+        let c = self.engine.counters();
+        SimplexStats {
+            solves: self.solves,
+            warm_starts: self.warm_starts,
+            cold_starts: c.cold_starts,
+            pivots: c.pivots,
+            flips: c.flips,
+            refactorizations: c.refactorizations,
+            fallbacks: self.fallbacks,
+        }
+    }
+
+    /// Forgets the current basis: the next solve starts cold.
+    pub fn reset(&mut self) {
+        self.engine = Engine::new(&self.lp);
+    }
+
+    fn iteration_limit(&self) -> usize {
+        50 * (self.lp.rows + self.lp.cols)
+    }
+
+    /// Runs the engine from a warm or cold start and checks an optimum's residual.
+    fn attempt(&mut self, cold: bool) -> EngineOutcome {
+        if cold {
+            self.engine.cold_start(&self.lp);
+        } else {
+            self.engine.warm_start(&self.lp);
+        }
+        let outcome = self.engine.run(&self.lp, self.iteration_limit());
+        if outcome != EngineOutcome::Optimal || self.engine.residual(&self.lp) <= RESIDUAL_TOLERANCE {
+            return outcome;
+        }
+        if self.engine.refresh(&self.lp) {
+            let again = self.engine.run(&self.lp, self.iteration_limit());
+            if again == EngineOutcome::Optimal && self.engine.residual(&self.lp) <= RESIDUAL_TOLERANCE {
+                return again;
+            }
+        }
+        EngineOutcome::Failed
+    }
+
+    fn hand_over(&mut self, s: &Vector6<f64>) -> DirectionSolution {
+        self.fallbacks += 1;
+        self.engine = Engine::new(&self.lp);
+        if self.fallback.is_none() {
+            match ClarabelSolver::new(&self.problem, PyramidForm::Facets) {
+                Ok(solver) => self.fallback = Some(solver),
+                Err(e) => {
+                    return DirectionSolution::without_optimum(
+                        DirectionStatus::Failed,
+                        format!("simplex failed and clarabel could not be set up: {e}"),
+                    )
+                }
+            }
+        }
+        self.fallback
+            .as_mut()
+            .map(|f| f.solve_direction(s))
+            .expect("fallback solver was just built")
+    }
+}
+
+impl DirectionSolver for SimplexSolver {
+    fn solve_direction(&mut self, s: &Vector6<f64>) -> DirectionSolution {
+        self.solves += 1;
+        self.lp.set_direction(s);
+        let warm = self.engine.counters().cold_starts > 0;
+        if warm {
+            self.warm_starts += 1;
+        }
+        let mut outcome = self.attempt(!warm);
+        // A non-optimal end from a warm basis is confirmed from a cold start.
+        if warm && outcome != EngineOutcome::Optimal {
+            outcome = self.attempt(true);
+        }
+        let layout = &self.lp.layout;
+        match outcome {
+            EngineOutcome::Optimal => {
+                let x = self.engine.values();
+                DirectionSolution {
+                    status: DirectionStatus::Optimal,
+                    alpha: Some(x[super::layout::ALPHA]),
+                    contact_forces: layout.contact_forces(x),
+                    torsional_moments: layout.torsional_moments(x),
+                    activations: layout.activations(x),
+                    message: None,
+                }
+            }
+            EngineOutcome::Unbounded => DirectionSolution::without_optimum(
+                DirectionStatus::Unbounded,
+                unbounded_message(&layout.contact_forces(self.engine.ray()), self.has_transmission),
+            ),
+            EngineOutcome::Infeasible => DirectionSolution::without_optimum(
+                DirectionStatus::Infeasible,
+                "infeasible: the activation bounds force joint torques that no contact force can balance".into(),
+            ),
+            EngineOutcome::Failed => self.hand_over(s),
+        }
+    }
+}
