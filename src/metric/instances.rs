@@ -1,12 +1,17 @@
 //! Seeded random but realistic metric problems, for property tests, cross-checks and benchmarks.
 //!
-//! A hand is a set of fingers, each a chain of hinge joints behind its contacts: joint `i` at
-//! `p_i` with axis `u_i` gives the contact-point velocity column `u_i × (p − p_i)` for every
-//! contact on a link after joint `i`. Each tendon of a finger crosses a run of its joints ending
-//! at the last one (extrinsic flexors and extensors cross them all, intrinsic muscles only the
-//! proximal ones) with a moment arm of 4–15 mm of random sign and a maximum force of 20–150 N, so
-//! `M[i, t] = r_it F_t`. Contacts lie on a sphere of radius 25–45 mm about the origin, with normals
-//! tilted up to about 10° from the centre direction.
+//! Contacts lie on a sphere of radius 25–45 mm about the origin with normals into it, tilted by
+//! up to about 10°. Each finger is a planar chain behind its first contact: its links (20–45 mm)
+//! run away from the object in the plane of the pad normal `n` and a random direction `d ⊥ n`,
+//! its flexion joints turn about `h = n × d` (flexing pushes the pad into the object) and its
+//! proximal joints beyond three are ab/adduction joints about axes across the link. A joint at
+//! `p_i` with unit axis `u_i` gives the contact-point velocity column `u_i × (p − p_i)` for every
+//! contact on a later link (a finger's second contact sits one link closer to the palm).
+//!
+//! Tendons come in the anatomical kinds of the paper's hand model, cyclically per finger:
+//! extrinsic flexors (moment arms +8 to +15 mm on every flexion joint they cross), extensors
+//! (−4 to −10 mm) and intrinsic muscles (flex the proximal joint, extend the distal ones, and
+//! ab/adduct with ±4 to ±10 mm); each has a maximum force of 20–150 N, and `M[i, t] = r_it F_t`.
 
 use super::contact::Contact;
 use super::friction::FrictionModel;
@@ -83,6 +88,44 @@ fn random_contacts(rng: &mut ChaCha8Rng, count: usize, mu: f64) -> Vec<Contact> 
         .collect()
 }
 
+/// A joint of a generated finger: position, unit axis, and whether it flexes.
+struct Joint {
+    position: Vector3<f64>,
+    axis: Vector3<f64>,
+    flexion: bool,
+}
+
+/// A planar finger chain of `q` joints behind the pad at `tip` pushing along `n`, proximal first.
+fn random_finger(rng: &mut ChaCha8Rng, tip: Vector3<f64>, n: Vector3<f64>, q: usize) -> Vec<Joint> {
+    let d = n.cross(&unit(rng)).normalize();
+    let h = n.cross(&d);
+    let flexion_joints = q.min(3);
+    let mut at = tip;
+    let mut joints = Vec::with_capacity(q);
+    for k in 0..q {
+        // Links leave the object at 20°–70° from the pad plane, distal first.
+        let beta: f64 = rng.random_range(0.35..1.2);
+        let link = (d * beta.cos() - n * beta.sin()) * rng.random_range(0.02..0.045);
+        if k < flexion_joints || k == 0 {
+            at += link;
+            joints.push(Joint {
+                position: at,
+                axis: h,
+                flexion: true,
+            });
+        } else {
+            // Ab/adduction at the base, about an axis across the proximal link.
+            joints.push(Joint {
+                position: at,
+                axis: link.normalize().cross(&h).normalize(),
+                flexion: false,
+            });
+        }
+    }
+    joints.reverse();
+    joints
+}
+
 /// A random tendon-driven hand problem of the given size (point contacts, μ in [0.4, 1]).
 pub fn random_hand_problem(size: InstanceSize, model: FrictionModel, seed: u64) -> Problem {
     let mut rng = ChaCha8Rng::seed_from_u64(seed);
@@ -96,21 +139,13 @@ pub fn random_hand_problem(size: InstanceSize, model: FrictionModel, seed: u64) 
     let (mut first_joint, mut first_tendon) = (0, 0);
     for finger in 0..fingers {
         let q = joints_per_finger[finger];
-        let base = contacts[finger].position;
-        let outward = -contacts[finger].normal;
-        // Joints step back from the fingertip, 2–4 cm apart.
-        let mut at = base;
-        let mut joints = Vec::with_capacity(q);
-        for _ in 0..q {
-            at += (outward * 0.6 + unit(&mut rng)).normalize() * rng.random_range(0.02..0.04);
-            joints.push((at, unit(&mut rng)));
-        }
-        joints.reverse(); // proximal first
-                          // This finger's contacts: the first on the distal link, later ones one link closer.
+        let c0 = &contacts[finger];
+        let joints = random_finger(&mut rng, c0.position, c0.normal, q);
+        // This finger's contacts: the first on the distal link, later ones one link closer.
         for (rank, c) in (finger..size.contacts).step_by(fingers).enumerate() {
             let beyond = q.saturating_sub(rank).max(1);
-            for (i, (pos, axis)) in joints.iter().take(beyond).enumerate() {
-                let col = axis.cross(&(contacts[c].position - pos));
+            for (i, joint) in joints.iter().take(beyond).enumerate() {
+                let col = joint.axis.cross(&(contacts[c].position - joint.position));
                 jacobian
                     .view_mut((3 * c, first_joint + i), (3, 1))
                     .copy_from(&col);
@@ -118,15 +153,23 @@ pub fn random_hand_problem(size: InstanceSize, model: FrictionModel, seed: u64) 
         }
         for t in 0..tendons_per_finger[finger] {
             let force = rng.random_range(20.0..150.0);
-            let start = if t < 4 { 0 } else { rng.random_range(0..q) };
-            for i in start..q {
-                let arm = rng.random_range(0.004..0.015);
-                let sign = if rng.random_range(0.0..1.0) < 0.5 {
-                    -1.0
-                } else {
-                    1.0
+            let kind = t % 3;
+            // Extrinsic tendons cross every joint; intrinsic ones stop short of the tip.
+            let reach = if kind == 2 {
+                rng.random_range(1..=q)
+            } else {
+                q
+            };
+            let first_flexion = joints.iter().position(|j| j.flexion).unwrap_or(0);
+            for (i, joint) in joints.iter().enumerate().take(reach) {
+                let arm = match (kind, joint.flexion) {
+                    (_, false) => rng.random_range(-0.010..0.010),
+                    (0, _) => rng.random_range(0.008..0.015),
+                    (1, _) => -rng.random_range(0.004..0.010),
+                    _ if i == first_flexion => rng.random_range(0.004..0.010),
+                    _ => -rng.random_range(0.002..0.006),
                 };
-                moments[(first_joint + i, first_tendon + t)] = sign * arm * force;
+                moments[(first_joint + i, first_tendon + t)] = arm * force;
             }
         }
         first_joint += q;

@@ -4,29 +4,32 @@
 //!
 //! - Variables: the LP's columns, then one artificial per equality row without a slack (the unit
 //!   column `e_r`, fixed at 0). The cold basis is those artificials and the slacks.
-//! - Phase 1 minimises the sum of bound violations of the basic variables (each iteration
-//!   prices with cost −1 for a variable below its lower bound, +1 above its upper bound), so a
+//! - Phase 1 minimises the sum of bound violations of the basic variables (cost −1 for a
+//!   variable below its lower bound, +1 above its upper bound, recomputed every iteration), so a
 //!   warm basis that is infeasible for a new direction is repaired where it stands.
 //! - Phase 2 minimises `−α` (column 0). Only α has a cost, so the duals are `y = −(row of B⁻¹ at
-//!   α's position)`.
-//! - Dantzig pricing; Harris' two-pass ratio test with bound flips; after 30 consecutive
-//!   degenerate pivots, Bland's smallest-index rule until progress resumes (anti-cycling).
+//!   α's position)`; reduced costs `d = c − Aᵀy` are then updated from the pivot row
+//!   `α_r = e_rᵀ B⁻¹ A` as `d ← d − (d_q/α_rq) α_r`, which the Devex weights need anyway.
+//! - Devex pricing (largest `d_j²/γ_j`); Harris' two-pass ratio test with bound flips; after a
+//!   long run of degenerate pivots, Bland's smallest-index rule until progress resumes
+//!   (anti-cycling).
 //! - `B⁻¹` (column-major) is updated by an eta step per pivot and recomputed by Gauss–Jordan
 //!   elimination with partial pivoting every [`REFACTOR_INTERVAL`] pivots.
 
+use super::kernels::{axpy, dot};
 use super::lp::StandardLp;
 use crate::metric::layout::ALPHA;
 
-/// Primal feasibility tolerance (bound violations, in the variables' units: N, activation).
-pub const TOL_PRIMAL: f64 = 1e-9;
+/// Primal feasibility tolerance (bound violations, relative to `1 + |bound|`).
+const TOL_PRIMAL: f64 = 1e-9;
 /// Dual feasibility tolerance on reduced costs.
 const TOL_DUAL: f64 = 1e-9;
 /// Smallest pivot element accepted in the ratio test.
 const TOL_PIVOT: f64 = 1e-9;
 /// Pivots between two recomputations of `B⁻¹`.
-pub const REFACTOR_INTERVAL: usize = 64;
-/// Consecutive degenerate pivots before Bland's rule takes over.
-const DEGENERATE_RUN: usize = 30;
+const REFACTOR_INTERVAL: usize = 64;
+/// Devex reference weights are reset when one exceeds this.
+const DEVEX_RESET: f64 = 1e6;
 
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 enum At {
@@ -63,6 +66,15 @@ pub struct EngineCounters {
     pub cold_starts: usize,
 }
 
+/// A blocking basic variable found by the ratio test.
+#[derive(Debug, Clone, Copy)]
+struct Block {
+    row: usize,
+    step: f64,
+    rate: f64,
+    to_upper: bool,
+}
+
 /// The simplex's reusable workspace: every buffer is allocated once, for one LP shape.
 #[derive(Debug, Clone)]
 pub struct Engine {
@@ -71,13 +83,22 @@ pub struct Engine {
     /// `B⁻¹`, column-major: element (i, c) at `c * m + i`.
     binv: Vec<f64>,
     basis: Vec<usize>,
+    /// Row of α in the basis, if basic.
+    alpha_row: Option<usize>,
     at: Vec<At>,
     x: Vec<f64>,
+    /// Reduced costs of the LP's columns (valid in phase 2 while `d_valid`).
+    d: Vec<f64>,
+    d_valid: bool,
+    /// Pivot row `e_rᵀ B⁻¹ A` over the LP's columns.
+    pivot_row: Vec<f64>,
     w: Vec<f64>,
     y: Vec<f64>,
     cost: Vec<f64>,
     work: Vec<f64>,
     ray: Vec<f64>,
+    /// Devex reference weights of the LP's columns.
+    devex: Vec<f64>,
     since_refactor: usize,
     has_basis: bool,
     counters: EngineCounters,
@@ -93,17 +114,32 @@ impl Engine {
             cols: lp.cols,
             binv: vec![0.0; m * m],
             basis: vec![0; m],
+            alpha_row: None,
             at: vec![At::Lower; n],
             x: vec![0.0; n],
+            d: vec![0.0; lp.cols],
+            d_valid: false,
+            pivot_row: vec![0.0; lp.cols],
             w: vec![0.0; m],
             y: vec![0.0; m],
             cost: vec![0.0; m],
             work: vec![0.0; 2 * m * m],
             ray: vec![0.0; n],
+            devex: vec![1.0; lp.cols],
             since_refactor: 0,
             has_basis: false,
             counters: EngineCounters::default(),
         }
+    }
+
+    /// Forgets the basis: the next start is cold.
+    pub fn forget_basis(&mut self) {
+        self.has_basis = false;
+    }
+
+    /// Whether a basis is kept from an earlier solve.
+    pub fn has_basis(&self) -> bool {
+        self.has_basis
     }
 
     /// Counters since creation.
@@ -130,21 +166,39 @@ impl Engine {
         }
     }
 
+    #[inline]
+    fn set_basic(&mut self, row: usize, j: usize) {
+        self.basis[row] = j;
+        self.at[j] = At::Basic;
+        if j == ALPHA {
+            self.alpha_row = Some(row);
+        }
+    }
+
     /// `w = B⁻¹ a_j`.
     fn ftran(&mut self, lp: &StandardLp, j: usize) {
         let m = self.m;
         self.w.iter_mut().for_each(|v| *v = 0.0);
         if j < self.cols {
-            let (rows, vals) = lp.column(j);
-            for (&r, &v) in rows.iter().zip(vals) {
-                let col = &self.binv[r * m..(r + 1) * m];
-                for (wi, &bi) in self.w.iter_mut().zip(col) {
-                    *wi += bi * v;
+            for r in 0..m {
+                let v = lp.at(r, j);
+                if v != 0.0 {
+                    axpy(v, &self.binv[r * m..(r + 1) * m], &mut self.w);
                 }
             }
         } else {
             let r = j - self.cols;
             self.w.copy_from_slice(&self.binv[r * m..(r + 1) * m]);
+        }
+    }
+
+    /// `out = vᵀ A` over the LP's columns, as a sweep over the rows with `v_r ≠ 0`.
+    fn row_product(lp: &StandardLp, v: &[f64], out: &mut [f64]) {
+        out.iter_mut().for_each(|o| *o = 0.0);
+        for (r, &vr) in v.iter().enumerate() {
+            if vr != 0.0 {
+                axpy(vr, lp.row(r), out);
+            }
         }
     }
 
@@ -156,9 +210,7 @@ impl Engine {
         for col in self.binv.chunks_exact_mut(m) {
             let f = col[r] * inv;
             if f != 0.0 {
-                for (ci, &wi) in col.iter_mut().zip(&self.w) {
-                    *ci -= wi * f;
-                }
+                axpy(-f, &self.w, col);
             }
             col[r] = f;
         }
@@ -171,18 +223,17 @@ impl Engine {
         let m = self.m;
         self.counters.refactorizations += 1;
         self.since_refactor = 0;
-        // work[..m*m]: B row-major; work[m*m..]: the inverse being built, row-major.
+        self.d_valid = false;
+        // work[..m*m]: [B | I] eliminated in place, row-major, B in the first block.
         let (b, inv) = self.work.split_at_mut(m * m);
-        b.iter_mut().for_each(|v| *v = 0.0);
         inv.iter_mut().for_each(|v| *v = 0.0);
         for (i, &j) in self.basis.iter().enumerate() {
-            if j < self.cols {
-                let (rows, vals) = lp.column(j);
-                for (&r, &v) in rows.iter().zip(vals) {
-                    b[r * m + i] = v;
-                }
-            } else {
-                b[(j - self.cols) * m + i] = 1.0;
+            for r in 0..m {
+                b[r * m + i] = if j < self.cols {
+                    lp.at(r, j)
+                } else {
+                    f64::from(u8::from(r == j - self.cols))
+                };
             }
             inv[i * m + i] = 1.0;
         }
@@ -202,21 +253,26 @@ impl Engine {
                 }
             }
             let d = 1.0 / pivot;
-            for c in 0..m {
-                b[k * m + c] *= d;
-                inv[k * m + c] *= d;
-            }
+            b[k * m..(k + 1) * m].iter_mut().for_each(|v| *v *= d);
+            inv[k * m..(k + 1) * m].iter_mut().for_each(|v| *v *= d);
             for r in 0..m {
                 let f = b[r * m + k];
-                if r != k && f != 0.0 {
-                    for c in 0..m {
-                        b[r * m + c] -= f * b[k * m + c];
-                        inv[r * m + c] -= f * inv[k * m + c];
-                    }
+                if r == k || f == 0.0 {
+                    continue;
+                }
+                let (lo, hi) = (r.min(k), r.max(k));
+                for block in [&mut *b, &mut *inv] {
+                    let (head, tail) = block.split_at_mut(hi * m);
+                    let (target, source) = if r < k {
+                        (&mut head[lo * m..(lo + 1) * m], &tail[..m])
+                    } else {
+                        (&mut tail[..m], &head[lo * m..(lo + 1) * m])
+                    };
+                    axpy(-f, source, target);
                 }
             }
         }
-        // inv is B⁻¹ row-major; store column-major.
+        // inv is B⁻¹ row-major; store it column-major.
         for i in 0..m {
             for c in 0..m {
                 self.binv[c * m + i] = inv[i * m + c];
@@ -228,22 +284,25 @@ impl Engine {
     /// `x_B = B⁻¹ (b − N x_N)`.
     fn compute_basic_values(&mut self, lp: &StandardLp) {
         let m = self.m;
-        self.work[..m].copy_from_slice(&lp.b);
-        for j in 0..self.cols {
-            let xj = self.x[j];
-            if self.at[j] != At::Basic && xj != 0.0 {
-                let (rows, vals) = lp.column(j);
-                for (&r, &v) in rows.iter().zip(vals) {
-                    self.work[r] -= v * xj;
+        for r in 0..m {
+            let mut s = lp.b[r];
+            for (j, &a) in lp.row(r).iter().enumerate() {
+                if a != 0.0 && self.at[j] != At::Basic {
+                    s -= a * self.x[j];
                 }
             }
+            self.work[r] = s;
         }
         for i in 0..m {
-            let mut s = 0.0;
-            for c in 0..m {
-                s += self.binv[c * m + i] * self.work[c];
+            self.x[self.basis[i]] = 0.0;
+        }
+        for c in 0..m {
+            let v = self.work[c];
+            if v != 0.0 {
+                for i in 0..m {
+                    self.x[self.basis[i]] += self.binv[c * m + i] * v;
+                }
             }
-            self.x[self.basis[i]] = s;
         }
     }
 
@@ -264,6 +323,11 @@ impl Engine {
             self.at[j] = at;
             self.x[j] = v;
         }
+        for j in self.cols..self.cols + lp.equality_rows {
+            self.at[j] = At::Lower;
+            self.x[j] = 0.0;
+        }
+        self.alpha_row = None;
         let slack0 = lp.cols - (m - lp.equality_rows);
         for r in 0..m {
             let j = if r < lp.equality_rows {
@@ -271,19 +335,15 @@ impl Engine {
             } else {
                 slack0 + r - lp.equality_rows
             };
-            self.basis[r] = j;
-            self.at[j] = At::Basic;
-        }
-        for j in self.cols..self.cols + lp.equality_rows {
-            if self.at[j] != At::Basic {
-                self.at[j] = At::Lower;
-            }
+            self.set_basic(r, j);
         }
         self.binv.iter_mut().for_each(|v| *v = 0.0);
         for r in 0..m {
             self.binv[r * m + r] = 1.0;
         }
+        self.devex.iter_mut().for_each(|g| *g = 1.0);
         self.since_refactor = 0;
+        self.d_valid = false;
         self.has_basis = true;
         self.compute_basic_values(lp);
     }
@@ -295,8 +355,8 @@ impl Engine {
         if !self.has_basis {
             return self.cold_start(lp);
         }
-        if self.at[ALPHA] == At::Basic {
-            let r = self.basis.iter().position(|&j| j == ALPHA).unwrap_or(0);
+        self.d_valid = false;
+        if let Some(r) = self.alpha_row {
             self.ftran(lp, ALPHA);
             let wmax = self.w.iter().fold(0.0f64, |s, v| s.max(v.abs()));
             if self.w[r].abs() > 1e-7 * wmax.max(1.0) {
@@ -328,10 +388,62 @@ impl Engine {
         any
     }
 
+    /// Recomputes the reduced costs `d = c − Aᵀ y` from the duals of the current phase.
+    fn price_from_scratch(&mut self, lp: &StandardLp, phase1: bool) {
+        let m = self.m;
+        if phase1 {
+            for c in 0..m {
+                self.y[c] = dot(&self.binv[c * m..(c + 1) * m], &self.cost);
+            }
+        } else if let Some(r) = self.alpha_row {
+            for c in 0..m {
+                self.y[c] = -self.binv[c * m + r];
+            }
+        } else {
+            self.y.iter_mut().for_each(|v| *v = 0.0);
+        }
+        Self::row_product(lp, &self.y, &mut self.d);
+        self.d.iter_mut().for_each(|v| *v = -*v);
+        if !phase1 {
+            self.d[ALPHA] -= 1.0;
+        }
+        self.d_valid = !phase1;
+    }
+
+    /// The entering column and its direction of motion, by Devex (or, in `bland` mode, the
+    /// first eligible column).
+    fn choose_entering(&self, lp: &StandardLp, bland: bool) -> Option<(usize, f64)> {
+        let mut entering = None;
+        let mut best = 0.0;
+        for j in 0..self.cols {
+            let at = self.at[j];
+            if at == At::Basic || lp.lower[j] == lp.upper[j] {
+                continue;
+            }
+            let d = self.d[j];
+            let dir = match at {
+                At::Lower if d < -TOL_DUAL => 1.0,
+                At::Upper if d > TOL_DUAL => -1.0,
+                At::Zero if d.abs() > TOL_DUAL => -d.signum(),
+                _ => continue,
+            };
+            if bland {
+                return Some((j, dir));
+            }
+            let score = d * d / self.devex[j];
+            if score > best {
+                best = score;
+                entering = Some((j, dir));
+            }
+        }
+        entering
+    }
+
     /// Runs the simplex from the current basis (after [`Engine::cold_start`] or
     /// [`Engine::warm_start`]) to the end, at most `max_iterations` steps.
     pub fn run(&mut self, lp: &StandardLp, max_iterations: usize) -> EngineOutcome {
         let m = self.m;
+        let degenerate_limit = 2 * m + 20;
         let mut degenerate = 0;
         for _ in 0..max_iterations {
             if self.since_refactor >= REFACTOR_INTERVAL {
@@ -341,50 +453,11 @@ impl Engine {
                 self.compute_basic_values(lp);
             }
             let phase1 = self.phase_one_costs(lp);
-            // Duals y = c_Bᵀ B⁻¹.
-            if phase1 {
-                for c in 0..m {
-                    let col = &self.binv[c * m..(c + 1) * m];
-                    self.y[c] = col.iter().zip(&self.cost).map(|(b, k)| b * k).sum();
-                }
-            } else if self.at[ALPHA] == At::Basic {
-                let r = self.basis.iter().position(|&j| j == ALPHA).unwrap_or(0);
-                for c in 0..m {
-                    self.y[c] = -self.binv[c * m + r];
-                }
-            } else {
-                self.y.iter_mut().for_each(|v| *v = 0.0);
+            if phase1 || !self.d_valid {
+                self.price_from_scratch(lp, phase1);
             }
-            // Pricing over the LP's columns (artificials are fixed and never enter).
-            let bland = degenerate >= DEGENERATE_RUN;
-            let mut entering: Option<(usize, f64)> = None;
-            let mut best = 0.0;
-            for j in 0..self.cols {
-                let at = self.at[j];
-                if at == At::Basic || lp.lower[j] == lp.upper[j] {
-                    continue;
-                }
-                let (rows, vals) = lp.column(j);
-                let mut d = if !phase1 && j == ALPHA { -1.0 } else { 0.0 };
-                for (&r, &v) in rows.iter().zip(vals) {
-                    d -= self.y[r] * v;
-                }
-                let dir = match at {
-                    At::Lower if d < -TOL_DUAL => 1.0,
-                    At::Upper if d > TOL_DUAL => -1.0,
-                    At::Zero if d.abs() > TOL_DUAL => -d.signum(),
-                    _ => continue,
-                };
-                if bland {
-                    entering = Some((j, dir));
-                    break;
-                }
-                if d.abs() > best {
-                    best = d.abs();
-                    entering = Some((j, dir));
-                }
-            }
-            let Some((q, dir)) = entering else {
+            let bland = degenerate >= degenerate_limit;
+            let Some((q, dir)) = self.choose_entering(lp, bland) else {
                 return if phase1 {
                     EngineOutcome::Infeasible
                 } else {
@@ -392,45 +465,17 @@ impl Engine {
                 };
             };
             self.ftran(lp, q);
-            // Harris' ratio test, pass 1: the largest step with bounds relaxed by the tolerance.
-            let mut theta_max = f64::INFINITY;
-            for i in 0..m {
-                if let Some((slack, rate, _)) = self.blocking(lp, i, dir, phase1) {
-                    let tol = TOL_PRIMAL * (1.0 + self.x[self.basis[i]].abs());
-                    theta_max = theta_max.min((slack + tol) / rate);
-                }
-            }
             let (lq, uq) = self.bounds(lp, q);
             let flip = uq - lq; // +∞ unless both bounds are finite
-            // Pass 2: among rows within that step, the largest pivot (Bland: smallest index).
-            let mut leave: Option<(usize, f64, f64, bool)> = None; // (row, step, rate, to upper)
-            if flip > theta_max || !flip.is_finite() {
-                for i in 0..m {
-                    if let Some((slack, rate, to_upper)) = self.blocking(lp, i, dir, phase1) {
-                        let step = slack / rate;
-                        if step <= theta_max {
-                            let better = match leave {
-                                None => true,
-                                Some((k, _, best_rate, _)) => {
-                                    if bland {
-                                        self.basis[i] < self.basis[k]
-                                    } else {
-                                        rate > best_rate
-                                    }
-                                }
-                            };
-                            if better {
-                                leave = Some((i, step, rate, to_upper));
-                            }
-                        }
-                    }
-                }
-            }
-            match leave {
+            match self.ratio_test(lp, dir, phase1, flip, bland) {
                 None if flip.is_finite() => {
                     // The entering variable reaches its other bound first.
                     self.step(q, dir, flip);
-                    let (target, at) = if dir > 0.0 { (uq, At::Upper) } else { (lq, At::Lower) };
+                    let (target, at) = if dir > 0.0 {
+                        (uq, At::Upper)
+                    } else {
+                        (lq, At::Lower)
+                    };
                     self.x[q] = target;
                     self.at[q] = at;
                     self.counters.flips += 1;
@@ -447,27 +492,113 @@ impl Engine {
                     }
                     return EngineOutcome::Unbounded;
                 }
-                Some((r, step, _, to_upper)) => {
-                    let step = step.max(0.0);
-                    degenerate = if step <= TOL_PRIMAL { degenerate + 1 } else { 0 };
+                Some(block) => {
+                    let step = block.step.max(0.0);
+                    degenerate = if step <= TOL_PRIMAL {
+                        degenerate + 1
+                    } else {
+                        0
+                    };
                     self.step(q, dir, step);
+                    let r = block.row;
                     let out = self.basis[r];
                     let (lo, uo) = self.bounds(lp, out);
-                    if to_upper && lo != uo {
+                    if block.to_upper && lo != uo {
                         self.x[out] = uo;
                         self.at[out] = At::Upper;
                     } else {
-                        self.x[out] = if to_upper { uo } else { lo };
+                        self.x[out] = if block.to_upper { uo } else { lo };
                         self.at[out] = At::Lower;
                     }
-                    self.basis[r] = q;
-                    self.at[q] = At::Basic;
+                    if out == ALPHA {
+                        self.alpha_row = None;
+                    }
+                    self.update_pricing(lp, q, out, r, phase1);
+                    self.set_basic(r, q);
                     self.eta_update(r);
                     self.counters.pivots += 1;
                 }
             }
         }
         EngineOutcome::Failed
+    }
+
+    /// Harris' ratio test: pass 1 finds the largest step with bounds relaxed by the tolerance;
+    /// pass 2 takes, among the rows that block within it, the largest pivot (in `bland` mode the
+    /// smallest variable index). `None` if nothing blocks before the entering variable's own
+    /// bound flip (or at all).
+    fn ratio_test(
+        &self,
+        lp: &StandardLp,
+        dir: f64,
+        phase1: bool,
+        flip: f64,
+        bland: bool,
+    ) -> Option<Block> {
+        let mut theta_max = f64::INFINITY;
+        for i in 0..self.m {
+            if let Some(b) = self.blocking(lp, i, dir, phase1) {
+                let tol = TOL_PRIMAL * (1.0 + self.x[self.basis[i]].abs());
+                theta_max = theta_max.min(b.step + tol / b.rate);
+            }
+        }
+        if flip <= theta_max {
+            return None;
+        }
+        let mut leave: Option<Block> = None;
+        for i in 0..self.m {
+            if let Some(b) = self.blocking(lp, i, dir, phase1) {
+                if b.step <= theta_max {
+                    let better = match leave {
+                        None => true,
+                        Some(k) if bland => self.basis[i] < self.basis[k.row],
+                        Some(k) => b.rate > k.rate,
+                    };
+                    if better {
+                        leave = Some(b);
+                    }
+                }
+            }
+        }
+        leave
+    }
+
+    /// Pivot row, Devex weights and (in phase 2) reduced costs after `q` enters at row `r` and
+    /// `out` leaves, before `B⁻¹` changes: with `α_r = e_rᵀ B⁻¹ A`,
+    /// `γ_j ← max(γ_j, (α_rj/α_rq)² γ_q)`, `γ_out = max(γ_q/α_rq², 1)` and
+    /// `d ← d − (d_q/α_rq) α_r` (so `d_q = 0` and `d_out = −d_q/α_rq`).
+    fn update_pricing(&mut self, lp: &StandardLp, q: usize, out: usize, r: usize, phase1: bool) {
+        let m = self.m;
+        for c in 0..m {
+            self.y[c] = self.binv[c * m + r];
+        }
+        Self::row_product(lp, &self.y, &mut self.pivot_row);
+        let pivot = self.w[r];
+        let gq = self.devex[q];
+        let theta = self.d[q] / pivot;
+        let mut reset = false;
+        for j in 0..self.cols {
+            let arj = self.pivot_row[j];
+            if arj == 0.0 || self.at[j] == At::Basic {
+                continue;
+            }
+            let ratio = arj / pivot;
+            let g = ratio * ratio * gq;
+            if g > self.devex[j] {
+                self.devex[j] = g;
+                reset |= g > DEVEX_RESET;
+            }
+            self.d[j] -= theta * arj;
+        }
+        if out < self.cols {
+            self.devex[out] = (gq / (pivot * pivot)).max(1.0);
+            self.d[out] = -theta;
+        }
+        self.d[q] = 0.0;
+        if reset {
+            self.devex.iter_mut().for_each(|g| *g = 1.0);
+        }
+        self.d_valid = self.d_valid && !phase1;
     }
 
     /// Moves the entering variable `q` by `dir · t` and the basic variables accordingly.
@@ -482,20 +613,14 @@ impl Engine {
         }
     }
 
-    /// Whether basic row `i` limits a move of the entering variable in direction `dir`: its
-    /// distance to the bound it would reach, the rate at which it approaches it, and whether
-    /// that bound is the upper one.
+    /// Whether basic row `i` limits a move of the entering variable in direction `dir`: the
+    /// step to the bound it would reach, the rate at which it approaches it, and whether that
+    /// bound is the upper one.
     ///
     /// In phase 1 a variable outside its bounds is limited by the bound it violates (reaching
     /// it makes the variable feasible) and unlimited when moving away from it.
     #[inline]
-    fn blocking(
-        &self,
-        lp: &StandardLp,
-        i: usize,
-        dir: f64,
-        phase1: bool,
-    ) -> Option<(f64, f64, bool)> {
+    fn blocking(&self, lp: &StandardLp, i: usize, dir: f64, phase1: bool) -> Option<Block> {
         let delta = -dir * self.w[i];
         if delta.abs() <= TOL_PIVOT {
             return None;
@@ -503,36 +628,50 @@ impl Engine {
         let j = self.basis[i];
         let (l, u) = self.bounds(lp, j);
         let xj = self.x[j];
-        if phase1 && xj < l - TOL_PRIMAL * (1.0 + l.abs()) {
-            return (delta > 0.0).then_some((l - xj, delta, false));
-        }
-        if phase1 && xj > u + TOL_PRIMAL * (1.0 + u.abs()) {
-            return (delta < 0.0).then_some((xj - u, -delta, true));
-        }
-        if delta < 0.0 {
-            l.is_finite().then_some((xj - l, -delta, false))
+        let (slack, to_upper) = if phase1 && xj < l - TOL_PRIMAL * (1.0 + l.abs()) {
+            if delta < 0.0 {
+                return None;
+            }
+            (l - xj, false)
+        } else if phase1 && xj > u + TOL_PRIMAL * (1.0 + u.abs()) {
+            if delta > 0.0 {
+                return None;
+            }
+            (xj - u, true)
+        } else if delta < 0.0 {
+            if !l.is_finite() {
+                return None;
+            }
+            (xj - l, false)
         } else {
-            u.is_finite().then_some((u - xj, delta, true))
-        }
+            if !u.is_finite() {
+                return None;
+            }
+            (u - xj, true)
+        };
+        let rate = delta.abs();
+        Some(Block {
+            row: i,
+            step: slack / rate,
+            rate,
+            to_upper,
+        })
     }
 
     /// The largest violation of `A x = b` and of the bounds at the current values, each relative
     /// to `1 +` the magnitude of the terms involved.
     pub fn residual(&mut self, lp: &StandardLp) -> f64 {
-        let m = self.m;
-        let (row, mag) = self.work.split_at_mut(m);
-        row.iter_mut().for_each(|v| *v = 0.0);
-        mag[..m].iter_mut().for_each(|v| *v = 1.0);
-        for j in 0..self.cols {
-            let (rows, vals) = lp.column(j);
-            for (&r, &v) in rows.iter().zip(vals) {
-                row[r] += v * self.x[j];
-                mag[r] += (v * self.x[j]).abs();
-            }
-        }
         let mut worst: f64 = 0.0;
-        for r in 0..m {
-            worst = worst.max((row[r] - lp.b[r]).abs() / (mag[r] + lp.b[r].abs()));
+        for r in 0..self.m {
+            let (mut sum, mut mag) = (0.0, 1.0 + lp.b[r].abs());
+            for (j, &a) in lp.row(r).iter().enumerate() {
+                sum += a * self.x[j];
+                mag += (a * self.x[j]).abs();
+            }
+            if r < lp.equality_rows {
+                sum += self.x[self.cols + r];
+            }
+            worst = worst.max((sum - lp.b[r]).abs() / mag);
         }
         for j in 0..self.cols + lp.equality_rows {
             let (l, u) = self.bounds(lp, j);

@@ -19,19 +19,28 @@ use crate::metric::parametrisation::PyramidForm;
 use crate::metric::problem::Problem;
 use nalgebra::Vector6;
 
-/// A sparse bounded LP whose column 0 (α) holds exactly the six wrench-row entries `−s`.
+/// A bounded LP whose column 0 (α) holds `−s` in the six wrench rows.
+///
+/// The matrix is stored twice: densely, row-major, for column reads and residuals, and by rows
+/// with its nonzeros only (CSR) for the products `yᵀA` that dominate the simplex: the joint rows
+/// touch only one finger's edges and tendons, so the CSR sweep does about a quarter of the dense
+/// work.
 #[derive(Debug, Clone)]
 pub struct StandardLp {
     /// Number of rows.
     pub rows: usize,
     /// Number of columns (layout variables and slacks).
     pub cols: usize,
-    /// CSC column pointers.
-    pub colptr: Vec<usize>,
-    /// CSC row indices.
-    pub rowidx: Vec<usize>,
-    /// CSC values.
-    pub vals: Vec<f64>,
+    /// The matrix, row-major: element (r, j) at `r * cols + j`.
+    pub a: Vec<f64>,
+    /// CSR row pointers of the nonzeros (the α entries of the wrench rows always included).
+    pub row_start: Vec<usize>,
+    /// CSR column indices.
+    pub row_cols: Vec<usize>,
+    /// CSR values (kept equal to `a`).
+    pub row_vals: Vec<f64>,
+    /// Position in `row_vals` of α's entry in each of the six wrench rows.
+    alpha_entries: [usize; 6],
     /// Right-hand side.
     pub b: Vec<f64>,
     /// Lower bounds (−∞ for free variables).
@@ -77,36 +86,20 @@ impl StandardLp {
         }
         let rows = equality_rows + inequalities.len();
         let cols = n_layout + inequalities.len();
-        let mut columns: Vec<Vec<(usize, f64)>> = vec![Vec::new(); cols];
-        for (c, column) in columns.iter_mut().enumerate().take(n_layout) {
-            for r in 0..equality_rows {
-                let v = eq[(r, c)];
-                if v != 0.0 {
-                    column.push((r, v));
-                }
+        let mut a = vec![0.0; rows * cols];
+        for r in 0..equality_rows {
+            for c in 0..n_layout {
+                a[r * cols + c] = eq[(r, c)];
             }
         }
-        columns[ALPHA] = (0..6).map(|r| (r, if r == 0 { -1.0 } else { 0.0 })).collect();
         let mut b = vec![0.0; rows];
         for (k, (entries, rhs)) in inequalities.iter().enumerate() {
             let r = equality_rows + k;
             for &(c, v) in entries {
-                if v != 0.0 {
-                    columns[c].push((r, v));
-                }
+                a[r * cols + c] = v;
             }
-            columns[n_layout + k].push((r, 1.0));
+            a[r * cols + n_layout + k] = 1.0;
             b[r] = *rhs;
-        }
-        let mut colptr = Vec::with_capacity(cols + 1);
-        let (mut rowidx, mut vals) = (Vec::new(), Vec::new());
-        colptr.push(0);
-        for column in &columns {
-            for &(r, v) in column {
-                rowidx.push(r);
-                vals.push(v);
-            }
-            colptr.push(rowidx.len());
         }
         let mut lower = vec![0.0; cols];
         let mut upper = vec![f64::INFINITY; cols];
@@ -120,31 +113,63 @@ impl StandardLp {
                 upper[layout.activation_offset + i] = t.actuation.upper[i];
             }
         }
-        StandardLp {
+        let (mut row_start, mut row_cols, mut row_vals) = (vec![0], Vec::new(), Vec::new());
+        let mut alpha_entries = [0; 6];
+        for r in 0..rows {
+            for c in 0..cols {
+                let v = a[r * cols + c];
+                if v != 0.0 || (c == ALPHA && r < 6) {
+                    if c == ALPHA {
+                        alpha_entries[r] = row_cols.len();
+                    }
+                    row_cols.push(c);
+                    row_vals.push(v);
+                }
+            }
+            row_start.push(row_cols.len());
+        }
+        let mut lp = StandardLp {
             rows,
             cols,
-            colptr,
-            rowidx,
-            vals,
+            a,
+            row_start,
+            row_cols,
+            row_vals,
+            alpha_entries,
             b,
             lower,
             upper,
             equality_rows,
             layout,
-        }
+        };
+        lp.set_direction(&Vector6::x());
+        lp
     }
 
     /// Sets the α column to `−s`.
     pub fn set_direction(&mut self, s: &Vector6<f64>) {
         for r in 0..6 {
-            self.vals[r] = -s[r];
+            self.a[r * self.cols + ALPHA] = -s[r];
+            self.row_vals[self.alpha_entries[r]] = -s[r];
         }
     }
 
-    /// Column `j`'s row indices and values.
+    /// Row `r`'s nonzeros: column indices and values.
     #[inline]
-    pub fn column(&self, j: usize) -> (&[usize], &[f64]) {
-        let (a, b) = (self.colptr[j], self.colptr[j + 1]);
-        (&self.rowidx[a..b], &self.vals[a..b])
+    pub fn row_nonzeros(&self, r: usize) -> (&[usize], &[f64]) {
+        let (a, b) = (self.row_start[r], self.row_start[r + 1]);
+        (&self.row_cols[a..b], &self.row_vals[a..b])
+    }
+
+    /// Row `r` of the matrix.
+    #[inline]
+    pub fn row(&self, r: usize) -> &[f64] {
+        &self.a[r * self.cols..(r + 1) * self.cols]
+    }
+
+    /// Element (r, j).
+    #[inline]
+    pub fn at(&self, r: usize, j: usize) -> f64 {
+        self.a[r * self.cols + j]
     }
 }

@@ -9,6 +9,7 @@
 //! that fails it, or hits the iteration limit, is handed to clarabel and counted.
 
 mod engine;
+mod kernels;
 mod lp;
 
 use super::clarabel_backend::ClarabelSolver;
@@ -95,7 +96,7 @@ impl SimplexSolver {
 
     /// Forgets the current basis: the next solve starts cold.
     pub fn reset(&mut self) {
-        self.engine = Engine::new(&self.lp);
+        self.engine.forget_basis();
     }
 
     fn iteration_limit(&self) -> usize {
@@ -110,12 +111,15 @@ impl SimplexSolver {
             self.engine.warm_start(&self.lp);
         }
         let outcome = self.engine.run(&self.lp, self.iteration_limit());
-        if outcome != EngineOutcome::Optimal || self.engine.residual(&self.lp) <= RESIDUAL_TOLERANCE {
+        if outcome != EngineOutcome::Optimal || self.engine.residual(&self.lp) <= RESIDUAL_TOLERANCE
+        {
             return outcome;
         }
         if self.engine.refresh(&self.lp) {
             let again = self.engine.run(&self.lp, self.iteration_limit());
-            if again == EngineOutcome::Optimal && self.engine.residual(&self.lp) <= RESIDUAL_TOLERANCE {
+            if again == EngineOutcome::Optimal
+                && self.engine.residual(&self.lp) <= RESIDUAL_TOLERANCE
+            {
                 return again;
             }
         }
@@ -124,7 +128,7 @@ impl SimplexSolver {
 
     fn hand_over(&mut self, s: &Vector6<f64>) -> DirectionSolution {
         self.fallbacks += 1;
-        self.engine = Engine::new(&self.lp);
+        self.engine.forget_basis();
         if self.fallback.is_none() {
             match ClarabelSolver::new(&self.problem, PyramidForm::Facets) {
                 Ok(solver) => self.fallback = Some(solver),
@@ -147,7 +151,7 @@ impl DirectionSolver for SimplexSolver {
     fn solve_direction(&mut self, s: &Vector6<f64>) -> DirectionSolution {
         self.solves += 1;
         self.lp.set_direction(s);
-        let warm = self.engine.counters().cold_starts > 0;
+        let warm = self.engine.has_basis();
         if warm {
             self.warm_starts += 1;
         }
