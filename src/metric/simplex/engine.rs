@@ -15,8 +15,10 @@
 //!   (anti-cycling).
 //! - `B⁻¹` (column-major) is updated by an eta step per pivot and recomputed by Gauss–Jordan
 //!   elimination with partial pivoting every [`REFACTOR_INTERVAL`] pivots.
+//! - The iteration loop and everything it calls are inlined into two builds of [`Engine::run`]:
+//!   baseline and AVX2 + FMA, chosen once per engine.
 
-use super::kernels::{axpy, dot};
+use super::kernels::{axpy, dot, has_avx2_fma};
 use super::lp::StandardLp;
 use crate::metric::layout::ALPHA;
 
@@ -99,6 +101,12 @@ pub struct Engine {
     ray: Vec<f64>,
     /// Devex reference weights of the LP's columns.
     devex: Vec<f64>,
+    /// Ratio-test candidates of the current iteration.
+    blocks: Vec<Block>,
+    /// The basic values are within their bounds (checked since they were last recomputed).
+    known_feasible: bool,
+    /// Run the AVX2 + FMA build.
+    avx2: bool,
     since_refactor: usize,
     has_basis: bool,
     counters: EngineCounters,
@@ -126,6 +134,9 @@ impl Engine {
             work: vec![0.0; 2 * m * m],
             ray: vec![0.0; n],
             devex: vec![1.0; lp.cols],
+            blocks: Vec::with_capacity(m),
+            known_feasible: false,
+            avx2: has_avx2_fma(),
             since_refactor: 0,
             has_basis: false,
             counters: EngineCounters::default(),
@@ -157,7 +168,7 @@ impl Engine {
         &self.ray[..self.cols]
     }
 
-    #[inline]
+    #[inline(always)]
     fn bounds(&self, lp: &StandardLp, j: usize) -> (f64, f64) {
         if j < self.cols {
             (lp.lower[j], lp.upper[j])
@@ -166,7 +177,7 @@ impl Engine {
         }
     }
 
-    #[inline]
+    #[inline(always)]
     fn set_basic(&mut self, row: usize, j: usize) {
         self.basis[row] = j;
         self.at[j] = At::Basic;
@@ -176,15 +187,14 @@ impl Engine {
     }
 
     /// `w = B⁻¹ a_j`.
+    #[inline(always)]
     fn ftran(&mut self, lp: &StandardLp, j: usize) {
         let m = self.m;
         self.w.iter_mut().for_each(|v| *v = 0.0);
         if j < self.cols {
-            for r in 0..m {
-                let v = lp.at(r, j);
-                if v != 0.0 {
-                    axpy(v, &self.binv[r * m..(r + 1) * m], &mut self.w);
-                }
+            let (rows, vals) = lp.column(j);
+            for (&r, &v) in rows.iter().zip(vals) {
+                axpy(v, &self.binv[r * m..(r + 1) * m], &mut self.w);
             }
         } else {
             let r = j - self.cols;
@@ -193,6 +203,7 @@ impl Engine {
     }
 
     /// `out = vᵀ A` over the LP's columns, as a sweep over the rows with `v_r ≠ 0`.
+    #[inline(always)]
     fn row_product(lp: &StandardLp, v: &[f64], out: &mut [f64]) {
         out.iter_mut().for_each(|o| *o = 0.0);
         for (r, &vr) in v.iter().enumerate() {
@@ -204,6 +215,7 @@ impl Engine {
 
     /// Replaces the basis column at row `r` by the column whose `B⁻¹`-image is in `w`:
     /// `B⁻¹ ← E B⁻¹` with `E` the identity whose column r is `(−w_i / w_r, …, 1 / w_r, …)`.
+    #[inline(always)]
     fn eta_update(&mut self, r: usize) {
         let m = self.m;
         let inv = 1.0 / self.w[r];
@@ -219,6 +231,7 @@ impl Engine {
 
     /// Recomputes `B⁻¹` from the basis by Gauss–Jordan elimination with partial pivoting.
     /// Returns false if the basis is numerically singular.
+    #[inline(always)]
     fn refactor(&mut self, lp: &StandardLp) -> bool {
         let m = self.m;
         self.counters.refactorizations += 1;
@@ -227,13 +240,15 @@ impl Engine {
         // work[..m*m]: [B | I] eliminated in place, row-major, B in the first block.
         let (b, inv) = self.work.split_at_mut(m * m);
         inv.iter_mut().for_each(|v| *v = 0.0);
+        b.iter_mut().for_each(|v| *v = 0.0);
         for (i, &j) in self.basis.iter().enumerate() {
-            for r in 0..m {
-                b[r * m + i] = if j < self.cols {
-                    lp.at(r, j)
-                } else {
-                    f64::from(u8::from(r == j - self.cols))
-                };
+            if j < self.cols {
+                let (rows, vals) = lp.column(j);
+                for (&r, &v) in rows.iter().zip(vals) {
+                    b[r * m + i] = v;
+                }
+            } else {
+                b[(j - self.cols) * m + i] = 1.0;
             }
             inv[i * m + i] = 1.0;
         }
@@ -282,16 +297,19 @@ impl Engine {
     }
 
     /// `x_B = B⁻¹ (b − N x_N)`.
+    #[inline(always)]
     fn compute_basic_values(&mut self, lp: &StandardLp) {
         let m = self.m;
-        for r in 0..m {
-            let mut s = lp.b[r];
-            for (j, &a) in lp.row(r).iter().enumerate() {
-                if a != 0.0 && self.at[j] != At::Basic {
-                    s -= a * self.x[j];
+        self.known_feasible = false;
+        self.work[..m].copy_from_slice(&lp.b);
+        for j in 0..self.cols {
+            let xj = self.x[j];
+            if xj != 0.0 && self.at[j] != At::Basic {
+                let (rows, vals) = lp.column(j);
+                for (&r, &v) in rows.iter().zip(vals) {
+                    self.work[r] -= v * xj;
                 }
             }
-            self.work[r] = s;
         }
         for i in 0..m {
             self.x[self.basis[i]] = 0.0;
@@ -369,6 +387,7 @@ impl Engine {
     }
 
     /// Phase-1 costs of the basic variables (into `self.cost`); true if any is infeasible.
+    #[inline(always)]
     fn phase_one_costs(&mut self, lp: &StandardLp) -> bool {
         let mut any = false;
         for i in 0..self.m {
@@ -389,6 +408,7 @@ impl Engine {
     }
 
     /// Recomputes the reduced costs `d = c − Aᵀ y` from the duals of the current phase.
+    #[inline(always)]
     fn price_from_scratch(&mut self, lp: &StandardLp, phase1: bool) {
         let m = self.m;
         if phase1 {
@@ -412,6 +432,7 @@ impl Engine {
 
     /// The entering column and its direction of motion, by Devex (or, in `bland` mode, the
     /// first eligible column).
+    #[inline(always)]
     fn choose_entering(&self, lp: &StandardLp, bland: bool) -> Option<(usize, f64)> {
         let mut entering = None;
         let mut best = 0.0;
@@ -442,6 +463,22 @@ impl Engine {
     /// Runs the simplex from the current basis (after [`Engine::cold_start`] or
     /// [`Engine::warm_start`]) to the end, at most `max_iterations` steps.
     pub fn run(&mut self, lp: &StandardLp, max_iterations: usize) -> EngineOutcome {
+        #[cfg(target_arch = "x86_64")]
+        if self.avx2 {
+            // SAFETY: `avx2` is set only where the processor has AVX2 and FMA.
+            return unsafe { self.run_avx2(lp, max_iterations) };
+        }
+        self.run_body(lp, max_iterations)
+    }
+
+    #[cfg(target_arch = "x86_64")]
+    #[target_feature(enable = "avx2,fma")]
+    fn run_avx2(&mut self, lp: &StandardLp, max_iterations: usize) -> EngineOutcome {
+        self.run_body(lp, max_iterations)
+    }
+
+    #[inline(always)]
+    fn run_body(&mut self, lp: &StandardLp, max_iterations: usize) -> EngineOutcome {
         let m = self.m;
         let degenerate_limit = 2 * m + 20;
         let mut degenerate = 0;
@@ -452,7 +489,8 @@ impl Engine {
                 }
                 self.compute_basic_values(lp);
             }
-            let phase1 = self.phase_one_costs(lp);
+            let phase1 = !self.known_feasible && self.phase_one_costs(lp);
+            self.known_feasible = !phase1;
             if phase1 || !self.d_valid {
                 self.price_from_scratch(lp, phase1);
             }
@@ -527,8 +565,9 @@ impl Engine {
     /// pass 2 takes, among the rows that block within it, the largest pivot (in `bland` mode the
     /// smallest variable index). `None` if nothing blocks before the entering variable's own
     /// bound flip (or at all).
+    #[inline(always)]
     fn ratio_test(
-        &self,
+        &mut self,
         lp: &StandardLp,
         dir: f64,
         phase1: bool,
@@ -536,30 +575,29 @@ impl Engine {
         bland: bool,
     ) -> Option<Block> {
         let mut theta_max = f64::INFINITY;
+        let mut blocks = std::mem::take(&mut self.blocks);
+        blocks.clear();
         for i in 0..self.m {
             if let Some(b) = self.blocking(lp, i, dir, phase1) {
                 let tol = TOL_PRIMAL * (1.0 + self.x[self.basis[i]].abs());
                 theta_max = theta_max.min(b.step + tol / b.rate);
+                blocks.push(b);
             }
         }
-        if flip <= theta_max {
-            return None;
-        }
         let mut leave: Option<Block> = None;
-        for i in 0..self.m {
-            if let Some(b) = self.blocking(lp, i, dir, phase1) {
-                if b.step <= theta_max {
-                    let better = match leave {
-                        None => true,
-                        Some(k) if bland => self.basis[i] < self.basis[k.row],
-                        Some(k) => b.rate > k.rate,
-                    };
-                    if better {
-                        leave = Some(b);
-                    }
+        if flip > theta_max {
+            for &b in blocks.iter().filter(|b| b.step <= theta_max) {
+                let better = match leave {
+                    None => true,
+                    Some(k) if bland => self.basis[b.row] < self.basis[k.row],
+                    Some(k) => b.rate > k.rate,
+                };
+                if better {
+                    leave = Some(b);
                 }
             }
         }
+        self.blocks = blocks;
         leave
     }
 
@@ -567,6 +605,7 @@ impl Engine {
     /// `out` leaves, before `B⁻¹` changes: with `α_r = e_rᵀ B⁻¹ A`,
     /// `γ_j ← max(γ_j, (α_rj/α_rq)² γ_q)`, `γ_out = max(γ_q/α_rq², 1)` and
     /// `d ← d − (d_q/α_rq) α_r` (so `d_q = 0` and `d_out = −d_q/α_rq`).
+    #[inline(always)]
     fn update_pricing(&mut self, lp: &StandardLp, q: usize, out: usize, r: usize, phase1: bool) {
         let m = self.m;
         for c in 0..m {
@@ -602,7 +641,7 @@ impl Engine {
     }
 
     /// Moves the entering variable `q` by `dir · t` and the basic variables accordingly.
-    #[inline]
+    #[inline(always)]
     fn step(&mut self, q: usize, dir: f64, t: f64) {
         if t == 0.0 {
             return;
@@ -619,7 +658,7 @@ impl Engine {
     ///
     /// In phase 1 a variable outside its bounds is limited by the bound it violates (reaching
     /// it makes the variable feasible) and unlimited when moving away from it.
-    #[inline]
+    #[inline(always)]
     fn blocking(&self, lp: &StandardLp, i: usize, dir: f64, phase1: bool) -> Option<Block> {
         let delta = -dir * self.w[i];
         if delta.abs() <= TOL_PIVOT {

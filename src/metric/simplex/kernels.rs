@@ -1,49 +1,20 @@
-//! The simplex's inner loops, compiled twice: for the baseline target and, where the processor
-//! has them (detected at run time), with AVX2 and FMA, which run these short dense loops about
-//! twice as fast.
+//! The simplex's inner loops. They are `#[inline(always)]` so that they take the instruction set
+//! of the function they are inlined into: [`super::engine::Engine::run`] is compiled twice, for
+//! the baseline target and (chosen at run time where the processor has them) with AVX2 and FMA,
+//! which run these short dense loops about twice as fast.
 
 /// `y += a · x` (over the shorter of the two).
-#[inline]
-pub fn axpy(a: f64, x: &[f64], y: &mut [f64]) {
-    #[cfg(target_arch = "x86_64")]
-    {
-        if std::is_x86_feature_detected!("avx2") && std::is_x86_feature_detected!("fma") {
-            // SAFETY: the processor supports the features the function is compiled for.
-            return unsafe { axpy_avx2(a, x, y) };
-        }
-    }
-    axpy_body(a, x, y)
-}
-
 #[inline(always)]
-fn axpy_body(a: f64, x: &[f64], y: &mut [f64]) {
+pub fn axpy(a: f64, x: &[f64], y: &mut [f64]) {
     for (yi, &xi) in y.iter_mut().zip(x) {
         *yi += a * xi;
     }
 }
 
-#[cfg(target_arch = "x86_64")]
-#[target_feature(enable = "avx2,fma")]
-fn axpy_avx2(a: f64, x: &[f64], y: &mut [f64]) {
-    axpy_body(a, x, y)
-}
-
-/// `Σ x_i y_i` (over the shorter of the two).
-#[inline]
-pub fn dot(x: &[f64], y: &[f64]) -> f64 {
-    #[cfg(target_arch = "x86_64")]
-    {
-        if std::is_x86_feature_detected!("avx2") && std::is_x86_feature_detected!("fma") {
-            // SAFETY: the processor supports the features the function is compiled for.
-            return unsafe { dot_avx2(x, y) };
-        }
-    }
-    dot_body(x, y)
-}
-
-/// Four partial sums, so that the loop vectorises without reassociating one long sum.
+/// `Σ x_i y_i` (over the shorter of the two), with four partial sums so that the loop
+/// vectorises.
 #[inline(always)]
-fn dot_body(x: &[f64], y: &[f64]) -> f64 {
+pub fn dot(x: &[f64], y: &[f64]) -> f64 {
     let n = x.len().min(y.len());
     let (x, y) = (&x[..n], &y[..n]);
     let mut s = [0.0; 4];
@@ -58,10 +29,16 @@ fn dot_body(x: &[f64], y: &[f64]) -> f64 {
     (s[0] + s[1]) + (s[2] + s[3]) + tail
 }
 
-#[cfg(target_arch = "x86_64")]
-#[target_feature(enable = "avx2,fma")]
-fn dot_avx2(x: &[f64], y: &[f64]) -> f64 {
-    dot_body(x, y)
+/// Whether this processor runs the AVX2 + FMA build of the simplex.
+pub fn has_avx2_fma() -> bool {
+    #[cfg(target_arch = "x86_64")]
+    {
+        std::is_x86_feature_detected!("avx2") && std::is_x86_feature_detected!("fma")
+    }
+    #[cfg(not(target_arch = "x86_64"))]
+    {
+        false
+    }
 }
 
 #[cfg(test)]

@@ -21,10 +21,8 @@ use nalgebra::Vector6;
 
 /// A bounded LP whose column 0 (α) holds `−s` in the six wrench rows.
 ///
-/// The matrix is stored twice: densely, row-major, for column reads and residuals, and by rows
-/// with its nonzeros only (CSR) for the products `yᵀA` that dominate the simplex: the joint rows
-/// touch only one finger's edges and tendons, so the CSR sweep does about a quarter of the dense
-/// work.
+/// The matrix is stored twice: densely, row-major, for the products `yᵀA` (vectorised sweeps
+/// over rows), and by columns with its nonzeros only (CSC) for `B⁻¹ a_j` and `N x_N`.
 #[derive(Debug, Clone)]
 pub struct StandardLp {
     /// Number of rows.
@@ -33,14 +31,13 @@ pub struct StandardLp {
     pub cols: usize,
     /// The matrix, row-major: element (r, j) at `r * cols + j`.
     pub a: Vec<f64>,
-    /// CSR row pointers of the nonzeros (the α entries of the wrench rows always included).
-    pub row_start: Vec<usize>,
-    /// CSR column indices.
-    pub row_cols: Vec<usize>,
-    /// CSR values (kept equal to `a`).
-    pub row_vals: Vec<f64>,
-    /// Position in `row_vals` of α's entry in each of the six wrench rows.
-    alpha_entries: [usize; 6],
+    /// CSC column pointers of the nonzeros; column 0 (α) always holds its six wrench rows, in
+    /// order, at positions 0..6.
+    pub col_start: Vec<usize>,
+    /// CSC row indices.
+    pub col_rows: Vec<usize>,
+    /// CSC values (kept equal to `a`).
+    pub col_vals: Vec<f64>,
     /// Right-hand side.
     pub b: Vec<f64>,
     /// Lower bounds (−∞ for free variables).
@@ -113,29 +110,24 @@ impl StandardLp {
                 upper[layout.activation_offset + i] = t.actuation.upper[i];
             }
         }
-        let (mut row_start, mut row_cols, mut row_vals) = (vec![0], Vec::new(), Vec::new());
-        let mut alpha_entries = [0; 6];
-        for r in 0..rows {
-            for c in 0..cols {
+        let (mut col_start, mut col_rows, mut col_vals) = (vec![0], Vec::new(), Vec::new());
+        for c in 0..cols {
+            for r in 0..rows {
                 let v = a[r * cols + c];
                 if v != 0.0 || (c == ALPHA && r < 6) {
-                    if c == ALPHA {
-                        alpha_entries[r] = row_cols.len();
-                    }
-                    row_cols.push(c);
-                    row_vals.push(v);
+                    col_rows.push(r);
+                    col_vals.push(v);
                 }
             }
-            row_start.push(row_cols.len());
+            col_start.push(col_rows.len());
         }
         let mut lp = StandardLp {
             rows,
             cols,
             a,
-            row_start,
-            row_cols,
-            row_vals,
-            alpha_entries,
+            col_start,
+            col_rows,
+            col_vals,
             b,
             lower,
             upper,
@@ -150,26 +142,21 @@ impl StandardLp {
     pub fn set_direction(&mut self, s: &Vector6<f64>) {
         for r in 0..6 {
             self.a[r * self.cols + ALPHA] = -s[r];
-            self.row_vals[self.alpha_entries[r]] = -s[r];
+            self.col_vals[r] = -s[r];
         }
     }
 
-    /// Row `r`'s nonzeros: column indices and values.
-    #[inline]
-    pub fn row_nonzeros(&self, r: usize) -> (&[usize], &[f64]) {
-        let (a, b) = (self.row_start[r], self.row_start[r + 1]);
-        (&self.row_cols[a..b], &self.row_vals[a..b])
+    /// Column `j`'s nonzeros: row indices and values.
+    #[inline(always)]
+    pub fn column(&self, j: usize) -> (&[usize], &[f64]) {
+        let (a, b) = (self.col_start[j], self.col_start[j + 1]);
+        (&self.col_rows[a..b], &self.col_vals[a..b])
     }
 
     /// Row `r` of the matrix.
-    #[inline]
+    #[inline(always)]
     pub fn row(&self, r: usize) -> &[f64] {
         &self.a[r * self.cols..(r + 1) * self.cols]
     }
 
-    /// Element (r, j).
-    #[inline]
-    pub fn at(&self, r: usize, j: usize) -> f64 {
-        self.a[r * self.cols + j]
-    }
 }
