@@ -1,9 +1,11 @@
-//! Metric throughput, the simplex and clarabel back ends side by side, for the three benchmark
-//! sizes:
+//! Metric throughput, the simplex and clarabel back ends side by side in one run, for the three
+//! benchmark sizes (8 seeded random grasps each, cycled):
 //! - `direction/cold`: one direction solved from scratch on a prebuilt solver;
-//! - `quality12`: a full Q over 12 task wrenches (solver built for the grasp, then each direction
-//!   warm-started from the previous one's basis for the simplex); divide by 12 for the time per
-//!   direction.
+//! - `quality12/solve`: the 12 task wrenches of a full Q on a prebuilt solver, the simplex
+//!   warm-starting each direction from the previous one's basis (the first is cold); divide by
+//!   12 for the time per direction;
+//! - `quality12/build`: a whole grasp evaluation: the solver built from the problem, then
+//!   `evaluate_quality` over the 12 wrenches with its full result.
 //!
 //! Pyramid m = 8 for both back ends; the exact cone for clarabel only.
 
@@ -12,8 +14,8 @@ use nalgebra::Vector6;
 use std::hint::black_box;
 use tendongrasp::metric::instances::{random_hand_problem, random_task, InstanceSize};
 use tendongrasp::metric::{
-    evaluate_quality, ClarabelSolver, DirectionSolver, FrictionModel, Problem, PyramidForm,
-    SimplexSolver,
+    evaluate_quality, ClarabelSolver, DirectionSolution, DirectionSolver, FrictionModel, Problem,
+    PyramidForm, SimplexSolver,
 };
 
 const SEED: u64 = 2006;
@@ -24,51 +26,62 @@ fn label(size: InstanceSize) -> String {
     format!("{}c{}j{}t", size.contacts, size.joints, size.tendons)
 }
 
-/// Several grasps of one size, so that medians do not hang on one instance.
 fn grasps(size: InstanceSize, model: FrictionModel) -> Vec<Problem> {
     (0..8)
         .map(|k| random_hand_problem(size, model, SEED + k))
         .collect()
 }
 
-fn directions() -> Vec<Vector6<f64>> {
-    random_task(64, SEED)
+fn unit(task: &[Vector6<f64>]) -> Vec<Vector6<f64>> {
+    task.iter().map(|t| t.normalize()).collect()
+}
+
+/// A solver that can forget its basis (the simplex) or has none to forget (clarabel).
+trait Bench: DirectionSolver {
+    fn reset(&mut self) {}
+}
+impl Bench for SimplexSolver {
+    fn reset(&mut self) {
+        SimplexSolver::reset(self)
+    }
+}
+impl Bench for ClarabelSolver {}
+
+fn backends(size: InstanceSize) -> Vec<(&'static str, Vec<Box<dyn Bench>>)> {
+    let simplex = grasps(size, PYRAMID)
         .iter()
-        .map(|t| t.normalize())
-        .collect()
+        .map(|p| Box::new(SimplexSolver::new(p).unwrap()) as Box<dyn Bench>)
+        .collect();
+    let clarabel = |model| {
+        grasps(size, model)
+            .iter()
+            .map(|p| {
+                Box::new(ClarabelSolver::new(p, PyramidForm::Facets).unwrap()) as Box<dyn Bench>
+            })
+            .collect()
+    };
+    vec![
+        ("simplex/pyramid8", simplex),
+        ("clarabel/pyramid8", clarabel(PYRAMID)),
+        ("clarabel/cone", clarabel(FrictionModel::Cone)),
+    ]
 }
 
 fn direction_cold(c: &mut Criterion) {
     let mut group = c.benchmark_group("direction/cold");
+    let task = unit(&random_task(64, SEED));
     for size in InstanceSize::BENCHMARKS {
-        let task = directions();
-        let problems = grasps(size, PYRAMID);
-        let mut simplex: Vec<_> = problems
-            .iter()
-            .map(|p| SimplexSolver::new(p).unwrap())
-            .collect();
-        let mut i = 0;
-        group.bench_function(BenchmarkId::new("simplex/pyramid8", label(size)), |b| {
-            b.iter(|| {
-                i += 1;
-                let solver = &mut simplex[i % problems.len()];
-                solver.reset();
-                black_box(solver.solve_direction(&task[i % task.len()]).alpha)
-            })
-        });
-        for (name, model) in [
-            ("clarabel/pyramid8", PYRAMID),
-            ("clarabel/cone", FrictionModel::Cone),
-        ] {
-            let mut solvers: Vec<_> = grasps(size, model)
-                .iter()
-                .map(|p| ClarabelSolver::new(p, PyramidForm::Facets).unwrap())
-                .collect();
+        for (name, mut solvers) in backends(size) {
+            let mut out = DirectionSolution::default();
+            let mut i = 0;
             group.bench_function(BenchmarkId::new(name, label(size)), |b| {
                 b.iter(|| {
                     i += 1;
                     let n = solvers.len();
-                    black_box(solvers[i % n].solve_direction(&task[i % task.len()]).alpha)
+                    let solver = &mut solvers[i % n];
+                    solver.reset();
+                    solver.solve_direction_into(&task[i % task.len()], &mut out);
+                    black_box(out.alpha)
                 })
             });
         }
@@ -76,8 +89,34 @@ fn direction_cold(c: &mut Criterion) {
     group.finish();
 }
 
-fn quality(c: &mut Criterion) {
-    let mut group = c.benchmark_group("quality12");
+fn quality_solve(c: &mut Criterion) {
+    let mut group = c.benchmark_group("quality12/solve");
+    let task = unit(&random_task(TASK_WRENCHES, SEED));
+    for size in InstanceSize::BENCHMARKS {
+        for (name, mut solvers) in backends(size) {
+            let mut out = DirectionSolution::default();
+            let mut i = 0;
+            group.bench_function(BenchmarkId::new(name, label(size)), |b| {
+                b.iter(|| {
+                    i += 1;
+                    let n = solvers.len();
+                    let solver = &mut solvers[i % n];
+                    solver.reset();
+                    let mut q = f64::INFINITY;
+                    for s in &task {
+                        solver.solve_direction_into(s, &mut out);
+                        q = q.min(out.alpha.unwrap_or(f64::INFINITY));
+                    }
+                    black_box(q)
+                })
+            });
+        }
+    }
+    group.finish();
+}
+
+fn quality_build(c: &mut Criterion) {
+    let mut group = c.benchmark_group("quality12/build");
     let task = random_task(TASK_WRENCHES, SEED);
     for size in InstanceSize::BENCHMARKS {
         let problems = grasps(size, PYRAMID);
@@ -107,5 +146,5 @@ fn quality(c: &mut Criterion) {
     group.finish();
 }
 
-criterion_group!(benches, direction_cold, quality);
+criterion_group!(benches, direction_cold, quality_solve, quality_build);
 criterion_main!(benches);

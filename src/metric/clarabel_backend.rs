@@ -9,7 +9,7 @@ use super::error::MetricError;
 use super::layout::{VariableLayout, ALPHA};
 use super::parametrisation::{ForceSet, PyramidForm};
 use super::problem::Problem;
-use super::solution::{unbounded_message, DirectionSolution, DirectionStatus};
+use super::solution::{unbounded_message, DirectionSolution, DirectionStatus, INFEASIBLE_MESSAGE};
 use super::DirectionSolver;
 use clarabel::algebra::CscMatrix;
 use clarabel::solver::{
@@ -22,6 +22,8 @@ pub struct ClarabelSolver {
     solver: DefaultSolver<f64>,
     layout: VariableLayout,
     has_transmission: bool,
+    /// Contact forces along an unboundedness certificate.
+    ray_forces: Vec<nalgebra::Vector3<f64>>,
 }
 
 /// Clarabel settings chosen for these small, dense, well-scaled problems:
@@ -162,6 +164,7 @@ impl ClarabelSolver {
             solver,
             layout,
             has_transmission: problem.transmission().is_some(),
+            ray_forces: Vec::new(),
         })
     }
 }
@@ -186,43 +189,34 @@ fn to_csc(m: usize, n: usize, mut entries: Vec<(usize, usize, f64)>) -> CscMatri
 }
 
 impl DirectionSolver for ClarabelSolver {
-    fn solve_direction(&mut self, s: &Vector6<f64>) -> DirectionSolution {
-        let values: Vec<f64> = s.iter().map(|v| -v).collect();
+    fn solve_direction_into(&mut self, s: &Vector6<f64>, out: &mut DirectionSolution) {
+        let values = [-s[0], -s[1], -s[2], -s[3], -s[4], -s[5]];
         if let Err(e) = self
             .solver
             .update_A(&std::iter::zip(ALPHA_ENTRIES.iter(), values.iter()))
         {
-            return DirectionSolution::without_optimum(
+            return out.set_without_optimum(
                 DirectionStatus::Failed,
                 format!("clarabel refused the direction update: {e}"),
             );
         }
         self.solver.solve();
         let sol = &self.solver.solution;
-        let x = &sol.x;
         match sol.status {
-            SolverStatus::Solved | SolverStatus::AlmostSolved => DirectionSolution {
-                status: DirectionStatus::Optimal,
-                alpha: Some(x[ALPHA]),
-                contact_forces: self.layout.contact_forces(x),
-                torsional_moments: self.layout.torsional_moments(x),
-                activations: self.layout.activations(x),
-                message: None,
-            },
+            SolverStatus::Solved | SolverStatus::AlmostSolved => {
+                self.layout.write_optimum(&sol.x, out)
+            }
             SolverStatus::DualInfeasible | SolverStatus::AlmostDualInfeasible => {
-                let ray = self.layout.contact_forces(x);
-                DirectionSolution::without_optimum(
+                self.layout.write_forces(&sol.x, &mut self.ray_forces);
+                out.set_without_optimum(
                     DirectionStatus::Unbounded,
-                    unbounded_message(&ray, self.has_transmission),
+                    unbounded_message(&self.ray_forces, self.has_transmission),
                 )
             }
             SolverStatus::PrimalInfeasible | SolverStatus::AlmostPrimalInfeasible => {
-                DirectionSolution::without_optimum(
-                    DirectionStatus::Infeasible,
-                    "infeasible: the activation bounds force joint torques that no contact force can balance".into(),
-                )
+                out.set_without_optimum(DirectionStatus::Infeasible, INFEASIBLE_MESSAGE.into())
             }
-            other => DirectionSolution::without_optimum(
+            other => out.set_without_optimum(
                 DirectionStatus::Failed,
                 format!("clarabel stopped without a solution: {other:?}"),
             ),

@@ -6,6 +6,7 @@
 
 use super::parametrisation::{ForceParametrisation, PyramidForm};
 use super::problem::Problem;
+use super::solution::{DirectionSolution, DirectionStatus};
 use nalgebra::{DMatrix, Vector3};
 
 /// Where each quantity sits in the variable vector.
@@ -95,25 +96,29 @@ impl VariableLayout {
         a
     }
 
-    /// Contact forces `f_j = B_j z_j` of a variable vector.
-    pub fn contact_forces(&self, x: &[f64]) -> Vec<Vector3<f64>> {
-        self.params
-            .iter()
-            .zip(&self.force_offset)
-            .map(|(p, &o)| p.force(&x[o..o + p.dim()]))
-            .collect()
+    /// Writes the optimum `x` into `out`: α, contact forces `f_j = B_j z_j`, torsional moments
+    /// (0 for point contacts) and activations.
+    pub fn write_optimum(&self, x: &[f64], out: &mut DirectionSolution) {
+        out.status = DirectionStatus::Optimal;
+        out.alpha = Some(x[ALPHA]);
+        out.message = None;
+        self.write_forces(x, &mut out.contact_forces);
+        out.torsional_moments.clear();
+        out.torsional_moments
+            .extend(self.torsion_index.iter().map(|i| i.map_or(0.0, |i| x[i])));
+        out.activations.clear();
+        out.activations
+            .extend_from_slice(&x[self.activation_offset..self.len]);
     }
 
-    /// Torsional moments of a variable vector (0 for point contacts).
-    pub fn torsional_moments(&self, x: &[f64]) -> Vec<f64> {
-        self.torsion_index
-            .iter()
-            .map(|i| i.map_or(0.0, |i| x[i]))
-            .collect()
-    }
-
-    /// Activations of a variable vector.
-    pub fn activations(&self, x: &[f64]) -> Vec<f64> {
-        x[self.activation_offset..self.len].to_vec()
+    /// Contact forces `f_j = B_j z_j` of a variable vector (or of a ray), into `forces`.
+    pub fn write_forces(&self, x: &[f64], forces: &mut Vec<Vector3<f64>>) {
+        forces.clear();
+        forces.extend(
+            self.params
+                .iter()
+                .zip(&self.force_offset)
+                .map(|(p, &o)| p.force(&x[o..o + p.dim()])),
+        );
     }
 }

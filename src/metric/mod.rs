@@ -45,8 +45,16 @@ use nalgebra::Vector6;
 
 /// A solver of the direction LP for one grasp, re-solved for many task directions.
 pub trait DirectionSolver {
+    /// Maximises α along the unit direction `s`, writing the outcome into `out` (whose vectors
+    /// are reused).
+    fn solve_direction_into(&mut self, s: &Vector6<f64>, out: &mut DirectionSolution);
+
     /// Maximises α along the unit direction `s`.
-    fn solve_direction(&mut self, s: &Vector6<f64>) -> DirectionSolution;
+    fn solve_direction(&mut self, s: &Vector6<f64>) -> DirectionSolution {
+        let mut out = DirectionSolution::default();
+        self.solve_direction_into(s, &mut out);
+        out
+    }
 }
 
 /// The solver back ends.

@@ -19,6 +19,9 @@ pub enum DirectionStatus {
 }
 
 /// The optimum of one direction LP: α and the forces and activations that achieve it.
+///
+/// A solver writes into one of these with `solve_direction_into`, reusing its vectors, so that a
+/// loop over directions allocates nothing once they have grown.
 #[derive(Debug, Clone, PartialEq)]
 pub struct DirectionSolution {
     /// How the solve ended.
@@ -37,19 +40,35 @@ pub struct DirectionSolution {
     pub message: Option<String>,
 }
 
-impl DirectionSolution {
-    /// A non-optimal outcome with its explanation.
-    pub fn without_optimum(status: DirectionStatus, message: String) -> Self {
+impl Default for DirectionSolution {
+    /// An empty solution (status failed, nothing solved yet).
+    fn default() -> Self {
         DirectionSolution {
-            status,
+            status: DirectionStatus::Failed,
             alpha: None,
             contact_forces: Vec::new(),
             torsional_moments: Vec::new(),
             activations: Vec::new(),
-            message: Some(message),
+            message: None,
         }
     }
 }
+
+impl DirectionSolution {
+    /// Sets a non-optimal outcome with its explanation.
+    pub fn set_without_optimum(&mut self, status: DirectionStatus, message: String) {
+        self.status = status;
+        self.alpha = None;
+        self.contact_forces.clear();
+        self.torsional_moments.clear();
+        self.activations.clear();
+        self.message = Some(message);
+    }
+}
+
+/// The explanation of an infeasible direction.
+pub const INFEASIBLE_MESSAGE: &str =
+    "infeasible: the activation bounds force joint torques that no contact force can balance";
 
 /// The explanation of an unbounded direction, naming the contacts whose forces grow without
 /// limit along the solver's certificate ray (`ray_forces[j]` is contact j's force on the ray).

@@ -101,6 +101,8 @@ pub struct Engine {
     ray: Vec<f64>,
     /// Devex reference weights of the LP's columns.
     devex: Vec<f64>,
+    /// Whether each LP column can move (its bounds differ).
+    movable: Vec<bool>,
     /// Ratio-test candidates of the current iteration.
     blocks: Vec<Block>,
     /// The basic values are within their bounds (checked since they were last recomputed).
@@ -134,6 +136,7 @@ impl Engine {
             work: vec![0.0; 2 * m * m],
             ray: vec![0.0; n],
             devex: vec![1.0; lp.cols],
+            movable: (0..lp.cols).map(|j| lp.lower[j] != lp.upper[j]).collect(),
             blocks: Vec::with_capacity(m),
             known_feasible: false,
             avx2: has_avx2_fma(),
@@ -433,25 +436,28 @@ impl Engine {
     /// The entering column and its direction of motion, by Devex (or, in `bland` mode, the
     /// first eligible column).
     #[inline(always)]
-    fn choose_entering(&self, lp: &StandardLp, bland: bool) -> Option<(usize, f64)> {
+    fn choose_entering(&self, bland: bool) -> Option<(usize, f64)> {
         let mut entering = None;
         let mut best = 0.0;
-        for j in 0..self.cols {
-            let at = self.at[j];
-            if at == At::Basic || lp.lower[j] == lp.upper[j] {
-                continue;
-            }
-            let d = self.d[j];
+        let columns = self.at[..self.cols]
+            .iter()
+            .zip(&self.movable)
+            .zip(&self.d)
+            .zip(&self.devex);
+        for (j, (((&at, &movable), &d), &g)) in columns.enumerate() {
             let dir = match at {
                 At::Lower if d < -TOL_DUAL => 1.0,
                 At::Upper if d > TOL_DUAL => -1.0,
                 At::Zero if d.abs() > TOL_DUAL => -d.signum(),
                 _ => continue,
             };
+            if !movable {
+                continue;
+            }
             if bland {
                 return Some((j, dir));
             }
-            let score = d * d / self.devex[j];
+            let score = d * d / g;
             if score > best {
                 best = score;
                 entering = Some((j, dir));
@@ -495,7 +501,7 @@ impl Engine {
                 self.price_from_scratch(lp, phase1);
             }
             let bland = degenerate >= degenerate_limit;
-            let Some((q, dir)) = self.choose_entering(lp, bland) else {
+            let Some((q, dir)) = self.choose_entering(bland) else {
                 return if phase1 {
                     EngineOutcome::Infeasible
                 } else {
@@ -551,7 +557,9 @@ impl Engine {
                     if out == ALPHA {
                         self.alpha_row = None;
                     }
-                    self.update_pricing(lp, q, out, r, phase1);
+                    self.compute_pivot_row(lp, r);
+                    self.apply_pivot_row(q, out, r);
+                    self.d_valid = self.d_valid && !phase1;
                     self.set_basic(r, q);
                     self.eta_update(r);
                     self.counters.pivots += 1;
@@ -601,33 +609,44 @@ impl Engine {
         leave
     }
 
-    /// Pivot row, Devex weights and (in phase 2) reduced costs after `q` enters at row `r` and
-    /// `out` leaves, before `B⁻¹` changes: with `α_r = e_rᵀ B⁻¹ A`,
-    /// `γ_j ← max(γ_j, (α_rj/α_rq)² γ_q)`, `γ_out = max(γ_q/α_rq², 1)` and
-    /// `d ← d − (d_q/α_rq) α_r` (so `d_q = 0` and `d_out = −d_q/α_rq`).
+    /// The pivot row `α_r = e_rᵀ B⁻¹ A` over the LP's columns, into `pivot_row`.
     #[inline(always)]
-    fn update_pricing(&mut self, lp: &StandardLp, q: usize, out: usize, r: usize, phase1: bool) {
+    fn compute_pivot_row(&mut self, lp: &StandardLp, r: usize) {
         let m = self.m;
         for c in 0..m {
             self.y[c] = self.binv[c * m + r];
         }
         Self::row_product(lp, &self.y, &mut self.pivot_row);
+    }
+
+    /// Devex weights and reduced costs after `q` enters at row `r` and `out` leaves, from the
+    /// pivot row `α_r` (in `pivot_row`, pivot `α_rq = w_r`):
+    /// `γ_j ← max(γ_j, (α_rj/α_rq)² γ_q)`, `γ_out = max(γ_q/α_rq², 1)` and
+    /// `d ← d − (d_q/α_rq) α_r` (so `d_q = 0` and `d_out = −d_q/α_rq`).
+    #[inline(always)]
+    fn apply_pivot_row(&mut self, q: usize, out: usize, r: usize) {
         let pivot = self.w[r];
         let gq = self.devex[q];
         let theta = self.d[q] / pivot;
+        let inv_pivot = 1.0 / pivot;
         let mut reset = false;
-        for j in 0..self.cols {
-            let arj = self.pivot_row[j];
-            if arj == 0.0 || self.at[j] == At::Basic {
+        let columns = self
+            .pivot_row
+            .iter()
+            .zip(&self.at)
+            .zip(&mut self.devex)
+            .zip(&mut self.d);
+        for (((&arj, &at), g), d) in columns {
+            if arj == 0.0 || at == At::Basic {
                 continue;
             }
-            let ratio = arj / pivot;
-            let g = ratio * ratio * gq;
-            if g > self.devex[j] {
-                self.devex[j] = g;
-                reset |= g > DEVEX_RESET;
+            let ratio = arj * inv_pivot;
+            let candidate = ratio * ratio * gq;
+            if candidate > *g {
+                *g = candidate;
+                reset |= candidate > DEVEX_RESET;
             }
-            self.d[j] -= theta * arj;
+            *d -= theta * arj;
         }
         if out < self.cols {
             self.devex[out] = (gq / (pivot * pivot)).max(1.0);
@@ -637,7 +656,6 @@ impl Engine {
         if reset {
             self.devex.iter_mut().for_each(|g| *g = 1.0);
         }
-        self.d_valid = self.d_valid && !phase1;
     }
 
     /// Moves the entering variable `q` by `dir · t` and the basic variables accordingly.
@@ -700,17 +718,30 @@ impl Engine {
     /// The largest violation of `A x = b` and of the bounds at the current values, each relative
     /// to `1 +` the magnitude of the terms involved.
     pub fn residual(&mut self, lp: &StandardLp) -> f64 {
+        let m = self.m;
+        let (sum, mag) = self.work.split_at_mut(m);
+        sum.iter_mut().for_each(|v| *v = 0.0);
+        for (r, v) in mag[..m].iter_mut().enumerate() {
+            *v = 1.0 + lp.b[r].abs();
+        }
+        for j in 0..self.cols {
+            let xj = self.x[j];
+            if xj != 0.0 {
+                let (rows, vals) = lp.column(j);
+                for (&r, &v) in rows.iter().zip(vals) {
+                    sum[r] += v * xj;
+                    mag[r] += (v * xj).abs();
+                }
+            }
+        }
         let mut worst: f64 = 0.0;
-        for r in 0..self.m {
-            let (mut sum, mut mag) = (0.0, 1.0 + lp.b[r].abs());
-            for (j, &a) in lp.row(r).iter().enumerate() {
-                sum += a * self.x[j];
-                mag += (a * self.x[j]).abs();
-            }
-            if r < lp.equality_rows {
-                sum += self.x[self.cols + r];
-            }
-            worst = worst.max((sum - lp.b[r]).abs() / mag);
+        for r in 0..m {
+            let artificial = if r < lp.equality_rows {
+                self.x[self.cols + r]
+            } else {
+                0.0
+            };
+            worst = worst.max((sum[r] + artificial - lp.b[r]).abs() / mag[r]);
         }
         for j in 0..self.cols + lp.equality_rows {
             let (l, u) = self.bounds(lp, j);

@@ -158,5 +158,4 @@ impl StandardLp {
     pub fn row(&self, r: usize) -> &[f64] {
         &self.a[r * self.cols..(r + 1) * self.cols]
     }
-
 }

@@ -17,7 +17,7 @@ use super::error::MetricError;
 use super::friction::FrictionModel;
 use super::parametrisation::PyramidForm;
 use super::problem::Problem;
-use super::solution::{unbounded_message, DirectionSolution, DirectionStatus};
+use super::solution::{unbounded_message, DirectionSolution, DirectionStatus, INFEASIBLE_MESSAGE};
 use super::DirectionSolver;
 use engine::{Engine, EngineOutcome};
 use lp::StandardLp;
@@ -55,6 +55,8 @@ pub struct SimplexSolver {
     solves: usize,
     warm_starts: usize,
     has_transmission: bool,
+    /// Contact forces along an unbounded ray.
+    ray_forces: Vec<nalgebra::Vector3<f64>>,
 }
 
 impl SimplexSolver {
@@ -77,6 +79,7 @@ impl SimplexSolver {
             solves: 0,
             warm_starts: 0,
             has_transmission: problem.transmission().is_some(),
+            ray_forces: Vec::new(),
         })
     }
 
@@ -105,12 +108,13 @@ impl SimplexSolver {
 
     /// Runs the engine from a warm or cold start and checks an optimum's residual.
     fn attempt(&mut self, cold: bool) -> EngineOutcome {
+        let limit = self.iteration_limit();
         if cold {
             self.engine.cold_start(&self.lp);
         } else {
             self.engine.warm_start(&self.lp);
         }
-        let outcome = self.engine.run(&self.lp, self.iteration_limit());
+        let outcome = self.engine.run(&self.lp, limit);
         if outcome != EngineOutcome::Optimal || self.engine.residual(&self.lp) <= RESIDUAL_TOLERANCE
         {
             return outcome;
@@ -126,29 +130,28 @@ impl SimplexSolver {
         EngineOutcome::Failed
     }
 
-    fn hand_over(&mut self, s: &Vector6<f64>) -> DirectionSolution {
+    fn hand_over(&mut self, s: &Vector6<f64>, out: &mut DirectionSolution) {
         self.fallbacks += 1;
         self.engine.forget_basis();
         if self.fallback.is_none() {
             match ClarabelSolver::new(&self.problem, PyramidForm::Facets) {
                 Ok(solver) => self.fallback = Some(solver),
                 Err(e) => {
-                    return DirectionSolution::without_optimum(
+                    return out.set_without_optimum(
                         DirectionStatus::Failed,
                         format!("simplex failed and clarabel could not be set up: {e}"),
                     )
                 }
             }
         }
-        self.fallback
-            .as_mut()
-            .map(|f| f.solve_direction(s))
-            .expect("fallback solver was just built")
+        if let Some(fallback) = self.fallback.as_mut() {
+            fallback.solve_direction_into(s, out);
+        }
     }
 }
 
 impl DirectionSolver for SimplexSolver {
-    fn solve_direction(&mut self, s: &Vector6<f64>) -> DirectionSolution {
+    fn solve_direction_into(&mut self, s: &Vector6<f64>, out: &mut DirectionSolution) {
         self.solves += 1;
         self.lp.set_direction(s);
         let warm = self.engine.has_basis();
@@ -162,26 +165,18 @@ impl DirectionSolver for SimplexSolver {
         }
         let layout = &self.lp.layout;
         match outcome {
-            EngineOutcome::Optimal => {
-                let x = self.engine.values();
-                DirectionSolution {
-                    status: DirectionStatus::Optimal,
-                    alpha: Some(x[super::layout::ALPHA]),
-                    contact_forces: layout.contact_forces(x),
-                    torsional_moments: layout.torsional_moments(x),
-                    activations: layout.activations(x),
-                    message: None,
-                }
+            EngineOutcome::Optimal => layout.write_optimum(self.engine.values(), out),
+            EngineOutcome::Unbounded => {
+                layout.write_forces(self.engine.ray(), &mut self.ray_forces);
+                out.set_without_optimum(
+                    DirectionStatus::Unbounded,
+                    unbounded_message(&self.ray_forces, self.has_transmission),
+                )
             }
-            EngineOutcome::Unbounded => DirectionSolution::without_optimum(
-                DirectionStatus::Unbounded,
-                unbounded_message(&layout.contact_forces(self.engine.ray()), self.has_transmission),
-            ),
-            EngineOutcome::Infeasible => DirectionSolution::without_optimum(
-                DirectionStatus::Infeasible,
-                "infeasible: the activation bounds force joint torques that no contact force can balance".into(),
-            ),
-            EngineOutcome::Failed => self.hand_over(s),
+            EngineOutcome::Infeasible => {
+                out.set_without_optimum(DirectionStatus::Infeasible, INFEASIBLE_MESSAGE.into())
+            }
+            EngineOutcome::Failed => self.hand_over(s, out),
         }
     }
 }
