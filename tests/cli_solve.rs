@@ -256,3 +256,53 @@ fn missing_and_oversized_files_are_refused() {
     assert!(!out.status.success());
     assert!(stderr.contains("limit"), "{stderr}");
 }
+
+#[test]
+fn both_backends_give_the_same_quality_and_the_simplex_refuses_cones() {
+    let mut q = Vec::new();
+    for backend in ["simplex", "clarabel"] {
+        let out = tendongrasp(&[
+            "solve",
+            "problems/bottle_abstract.json",
+            "--json",
+            "--backend",
+            backend,
+        ]);
+        assert!(
+            out.status.success(),
+            "{backend}: {}",
+            String::from_utf8_lossy(&out.stderr)
+        );
+        let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+        q.push(v["quality"].as_f64().unwrap());
+    }
+    assert!((q[0] - q[1]).abs() < 1e-8, "{q:?}");
+
+    let cone = write(
+        "cone.json",
+        &std::fs::read_to_string(concat!(
+            env!("CARGO_MANIFEST_DIR"),
+            "/problems/bottle_abstract.json"
+        ))
+        .unwrap()
+        .replace("\"pyramid\"", "\"cone\""),
+    );
+    let out = tendongrasp(&["solve", cone.to_str().unwrap(), "--backend", "simplex"]);
+    assert!(!out.status.success());
+    let stderr = String::from_utf8_lossy(&out.stderr);
+    assert!(
+        stderr.contains("friction_model") && stderr.contains("clarabel"),
+        "{stderr}"
+    );
+    let out = tendongrasp(&["solve", cone.to_str().unwrap()]);
+    assert!(out.status.success(), "the default picks clarabel for cones");
+
+    let out = tendongrasp(&[
+        "solve",
+        "problems/bottle_abstract.json",
+        "--backend",
+        "highs",
+    ]);
+    assert!(!out.status.success());
+    assert!(String::from_utf8_lossy(&out.stderr).contains("simplex"));
+}

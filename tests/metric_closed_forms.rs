@@ -2,7 +2,7 @@
 
 mod common;
 
-use common::{alpha, close, force, quality, solve};
+use common::{alpha_all as alpha, close, force, quality, solve, solve_all};
 use nalgebra::{DMatrix, DVector, Vector3, Vector6};
 use tendongrasp::metric::{
     Actuation, Contact, DirectionStatus, FrictionModel, Problem, PyramidForm, Transmission,
@@ -44,13 +44,17 @@ fn abstract_contact_extreme_forces_are_n_n_and_two_mu_n() {
     ] {
         let p = bottle(n, model);
         for (axis, want) in axes.iter().zip(expected) {
-            for form in [PyramidForm::Facets, PyramidForm::Edges] {
-                let got = solve(&p, axis, form).alpha.unwrap();
-                assert!(
-                    close(got, want, 1e-6),
-                    "{model:?} {form:?} along {axis:?}: {got} != {want}"
-                );
-            }
+            let edges = solve(&p, axis, PyramidForm::Edges).alpha.unwrap();
+            assert!(
+                close(edges, want, 1e-6),
+                "{model:?} edge form along {axis:?}: {edges}"
+            );
+            // Every back end (clarabel with facets, the simplex) agrees.
+            let got = alpha(&p, axis);
+            assert!(
+                close(got, want, 1e-6),
+                "{model:?} along {axis:?}: {got} != {want}"
+            );
         }
     }
 }
@@ -154,6 +158,35 @@ fn soft_fingers_twist_about_their_normals_up_to_two_gamma_n() {
 }
 
 #[test]
+fn one_contact_redundant_tendons_and_ties_give_the_hand_derived_answer() {
+    // The planar finger of `planar_two_link_finger_on_a_wall`, driven by four tendons instead of
+    // motors: a flexor of joint 1 (T1), the same flexor duplicated, a half-strength copy of it
+    // (parallel), a tendon with no moment arm (zero column), and antagonist pairs on joint 2.
+    let (l1, l2, mu) = (0.05, 0.03, 0.5);
+    let tip = Vector3::new(l1, l2, 0.0);
+    let jacobian = DMatrix::from_row_slice(3, 2, &[-l2, -l2, l1, 0.0, 0.0, 0.0]);
+    let m = DMatrix::from_row_slice(
+        2,
+        6,
+        &[1.0, 1.0, 0.5, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.3, -0.3],
+    );
+    let p = Problem::new(
+        vec![Contact::point(tip, Vector3::y(), mu)],
+        tip,
+        FrictionModel::Pyramid { sides: 4 },
+        Some(Transmission {
+            jacobian,
+            actuation: Actuation::pulling(m),
+        }),
+    )
+    .unwrap();
+    // Straight push: τ1 = l1 f ≤ 1 + 1 + 0.5, τ2 = 0: α = 2.5 / l1 = 50 N.
+    assert!(close(alpha(&p, &force(0.0, 1.0, 0.0)), 50.0, 1e-7));
+    // Pulling away is impossible (f_n ≥ 0): α = 0 with every tendon slack, a tie of many bases.
+    assert!(alpha(&p, &force(0.0, -1.0, 0.0)).abs() < 1e-9);
+}
+
+#[test]
 fn frictionless_contacts_push_along_their_normals_only() {
     let contacts: Vec<_> = bottle_contacts(5.0)
         .into_iter()
@@ -187,11 +220,12 @@ fn palm_contact_without_joints_is_unbounded_and_named() {
         }),
     )
     .unwrap();
-    let s = solve(&p, &force(1.0, 0.0, 0.0), PyramidForm::Facets);
-    assert_eq!(s.status, DirectionStatus::Unbounded);
-    assert!(s.alpha.is_none());
-    let message = s.message.unwrap();
-    assert!(message.contains("contact 1"), "{message}");
+    for (name, s) in solve_all(&p, &force(1.0, 0.0, 0.0)) {
+        assert_eq!(s.status, DirectionStatus::Unbounded, "{name}");
+        assert!(s.alpha.is_none());
+        let message = s.message.unwrap();
+        assert!(message.contains("contact 1"), "{name}: {message}");
+    }
     // An unbounded direction never limits Q.
     let q = quality(&p, &[force(1.0, 0.0, 0.0), force(-1.0, 0.0, 0.0)]);
     assert_eq!(q.directions[0].solution.status, DirectionStatus::Unbounded);
@@ -223,4 +257,7 @@ fn forced_activation_on_an_unloaded_joint_is_infeasible() {
     let q = quality(&p, &[force(0.0, 0.0, 1.0)]);
     assert_eq!(q.directions[0].solution.status, DirectionStatus::Infeasible);
     assert_eq!(q.quality, None);
+    for (name, s) in solve_all(&p, &force(0.0, 0.0, 1.0)) {
+        assert_eq!(s.status, DirectionStatus::Infeasible, "{name}");
+    }
 }

@@ -16,12 +16,28 @@ pub struct SolveArgs {
     /// Print the result as JSON instead of a table.
     #[arg(long)]
     json: bool,
+    /// The LP back end: the simplex (pyramid friction only) or clarabel (any model). Default:
+    /// the simplex for pyramids, clarabel for the exact cone.
+    #[arg(long, value_enum)]
+    backend: Option<BackendArg>,
+}
+
+/// The back ends a user can name.
+#[derive(Debug, Clone, Copy, clap::ValueEnum)]
+enum BackendArg {
+    Simplex,
+    Clarabel,
 }
 
 pub fn run(args: SolveArgs) -> anyhow::Result<()> {
     let spec = read_problem(&args.file)?;
-    let mut solver = direction_solver(&spec.problem, Backend::default())
-        .with_context(|| format!("{}: cannot set up the solver", args.file.display()))?;
+    let backend = match args.backend {
+        None => Backend::Auto,
+        Some(BackendArg::Simplex) => Backend::Simplex,
+        Some(BackendArg::Clarabel) => Backend::Clarabel,
+    };
+    let mut solver = direction_solver(&spec.problem, backend)
+        .with_context(|| format!("{}: cannot use this back end", args.file.display()))?;
     let quality = evaluate_quality(solver.as_mut(), &spec.task)
         .with_context(|| format!("{}", args.file.display()))?;
     if args.json {

@@ -57,6 +57,7 @@ pub struct SimplexSolver {
     has_transmission: bool,
     /// Contact forces along an unbounded ray.
     ray_forces: Vec<nalgebra::Vector3<f64>>,
+    iteration_limit: usize,
 }
 
 impl SimplexSolver {
@@ -72,6 +73,7 @@ impl SimplexSolver {
         let engine = Engine::new(&lp);
         Ok(SimplexSolver {
             problem: problem.clone(),
+            iteration_limit: 50 * (lp.rows + lp.cols),
             lp,
             engine,
             fallback: None,
@@ -102,13 +104,15 @@ impl SimplexSolver {
         self.engine.forget_basis();
     }
 
-    fn iteration_limit(&self) -> usize {
-        50 * (self.lp.rows + self.lp.cols)
+    /// Caps the simplex iterations of one attempt (default `50 (rows + columns)`); a solve that
+    /// reaches the cap is handed to clarabel.
+    pub fn set_iteration_limit(&mut self, limit: usize) {
+        self.iteration_limit = limit;
     }
 
     /// Runs the engine from a warm or cold start and checks an optimum's residual.
     fn attempt(&mut self, cold: bool) -> EngineOutcome {
-        let limit = self.iteration_limit();
+        let limit = self.iteration_limit;
         if cold {
             self.engine.cold_start(&self.lp);
         } else {
@@ -120,7 +124,7 @@ impl SimplexSolver {
             return outcome;
         }
         if self.engine.refresh(&self.lp) {
-            let again = self.engine.run(&self.lp, self.iteration_limit());
+            let again = self.engine.run(&self.lp, self.iteration_limit);
             if again == EngineOutcome::Optimal
                 && self.engine.residual(&self.lp) <= RESIDUAL_TOLERANCE
             {

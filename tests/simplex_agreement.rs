@@ -1,0 +1,192 @@
+//! The simplex back end against clarabel: equal statuses and α within 1e-7 relative on seeded
+//! random instances of the three benchmark sizes and their degenerate variants, and every
+//! simplex optimum checked against the constraints independently.
+//!
+//! The reference is clarabel on the same edge-form LP: on near-degenerate instances (a palm
+//! contact, say) clarabel's facet form can land a few 1e-7 away at its tolerances, while the
+//! edge form and the simplex agree to ~1e-9.
+
+mod common;
+
+use common::{close, variant, VARIANTS};
+use nalgebra::Vector6;
+use proptest::prelude::*;
+use proptest::test_runner::{Config, RngSeed};
+use tendongrasp::metric::instances::{
+    random_abstract_problem, random_hand_problem, random_task, InstanceSize,
+};
+use tendongrasp::metric::{
+    constraint_violation, ClarabelSolver, DirectionSolution, DirectionSolver, DirectionStatus,
+    FrictionModel, Problem, PyramidForm, SimplexSolver,
+};
+
+/// The wrench of contact 0 pushing along its normal, and its opposite: directions along which a
+/// palm contact is unbounded.
+fn contact_push(problem: &Problem) -> [Vector6<f64>; 2] {
+    let c = &problem.contacts()[0];
+    let r = c.position - problem.wrench_origin();
+    let t = r.cross(&c.normal);
+    let w = Vector6::new(c.normal.x, c.normal.y, c.normal.z, t.x, t.y, t.z);
+    [w, -w]
+}
+
+/// Compares the back ends over `directions` random task wrenches and contact 0's push, the
+/// simplex warm-starting from one direction to the next. Returns the number of directions
+/// compared.
+fn compare(problem: &Problem, seed: u64, directions: usize) -> Result<usize, String> {
+    let mut clarabel = ClarabelSolver::new(problem, PyramidForm::Edges).unwrap();
+    let mut simplex = SimplexSolver::new(problem).unwrap();
+    let (mut a, mut b) = (DirectionSolution::default(), DirectionSolution::default());
+    let mut task = random_task(directions, seed);
+    task.extend(contact_push(problem));
+    let count = task.len();
+    for s in task {
+        let s = s.normalize();
+        clarabel.solve_direction_into(&s, &mut a);
+        simplex.solve_direction_into(&s, &mut b);
+        if a.status != b.status {
+            return Err(format!(
+                "status {:?} (clarabel) vs {:?} (simplex) along {s:?}: {:?} / {:?}",
+                a.status, b.status, a.message, b.message
+            ));
+        }
+        if let (Some(x), Some(y)) = (a.alpha, b.alpha) {
+            if !close(x, y, 1e-7) {
+                return Err(format!("alpha {x} (clarabel) vs {y} (simplex) along {s:?}"));
+            }
+            let scale = b
+                .contact_forces
+                .iter()
+                .map(|f| f.amax())
+                .fold(y.abs().max(1.0), f64::max);
+            let violation = constraint_violation(problem, &s, &b);
+            if violation > 1e-9 * scale {
+                return Err(format!(
+                    "simplex optimum violates a constraint by {violation} along {s:?}"
+                ));
+            }
+        }
+    }
+    Ok(count)
+}
+
+fn config(cases: u32) -> Config {
+    Config {
+        cases,
+        rng_seed: RngSeed::Fixed(2006),
+        failure_persistence: None,
+        ..Config::default()
+    }
+}
+
+proptest! {
+    #![proptest_config(config(600))]
+
+    #[test]
+    fn simplex_agrees_with_clarabel_on_random_hands(
+        size in prop_oneof![
+            Just(InstanceSize::THUMB_AND_FINGER),
+            Just(InstanceSize::FOUR_FINGERS),
+            Just(InstanceSize::WHOLE_HAND),
+        ],
+        seed in any::<u64>(),
+        kind in 0..VARIANTS,
+        sides in prop_oneof![Just(8usize), 3usize..12],
+    ) {
+        let p = variant(&random_hand_problem(size, FrictionModel::Pyramid { sides }, seed), kind);
+        compare(&p, seed ^ 0x5eed, 6).map_err(TestCaseError::fail)?;
+    }
+
+    #[test]
+    fn simplex_agrees_with_clarabel_on_abstract_contacts(count in 1usize..7, seed in any::<u64>()) {
+        let p = random_abstract_problem(count, FrictionModel::default(), seed);
+        compare(&p, seed, 6).map_err(TestCaseError::fail)?;
+    }
+}
+
+#[test]
+fn statuses_other_than_optimal_are_exercised() {
+    // The variants above must really produce unbounded and infeasible directions, or the
+    // agreement on statuses would be untested.
+    let mut seen = std::collections::HashSet::new();
+    for seed in 0..40 {
+        for kind in [1, 2] {
+            let p = variant(
+                &random_hand_problem(InstanceSize::FOUR_FINGERS, FrictionModel::default(), seed),
+                kind,
+            );
+            let mut simplex = SimplexSolver::new(&p).unwrap();
+            for s in random_task(6, seed).into_iter().chain(contact_push(&p)) {
+                seen.insert(format!(
+                    "{:?}",
+                    simplex.solve_direction(&s.normalize()).status
+                ));
+            }
+        }
+    }
+    for status in [
+        DirectionStatus::Optimal,
+        DirectionStatus::Unbounded,
+        DirectionStatus::Infeasible,
+    ] {
+        assert!(
+            seen.contains(&format!("{status:?}")),
+            "no {status:?} among {seen:?}"
+        );
+    }
+}
+
+#[test]
+fn failed_simplex_solves_are_handed_to_clarabel_and_counted() {
+    let p = random_hand_problem(InstanceSize::WHOLE_HAND, FrictionModel::default(), 7);
+    let mut simplex = SimplexSolver::new(&p).unwrap();
+    simplex.set_iteration_limit(1);
+    let mut clarabel = ClarabelSolver::new(&p, PyramidForm::Facets).unwrap();
+    for s in random_task(3, 7) {
+        let s = s.normalize();
+        let (a, b) = (clarabel.solve_direction(&s), simplex.solve_direction(&s));
+        assert_eq!(a.status, b.status);
+        assert!(close(a.alpha.unwrap(), b.alpha.unwrap(), 1e-9));
+    }
+    assert_eq!(simplex.stats().fallbacks, 3);
+}
+
+#[test]
+fn warm_starts_give_the_same_answers_as_cold_starts() {
+    for seed in 0..30 {
+        let p = random_hand_problem(InstanceSize::WHOLE_HAND, FrictionModel::default(), seed);
+        let mut warm = SimplexSolver::new(&p).unwrap();
+        let mut cold = SimplexSolver::new(&p).unwrap();
+        for s in random_task(8, seed) {
+            let s = s.normalize();
+            cold.reset();
+            let (a, b) = (warm.solve_direction(&s), cold.solve_direction(&s));
+            assert_eq!(a.status, b.status);
+            if let (Some(x), Some(y)) = (a.alpha, b.alpha) {
+                assert!(close(x, y, 1e-9), "{x} vs {y}");
+            }
+        }
+        let stats = warm.stats();
+        assert_eq!((stats.solves, stats.warm_starts), (8, 7));
+    }
+}
+
+/// The large run: 10,000 instances of each benchmark size (a quarter of them in each of the
+/// hand variants 0–3), 4 directions each. Run with
+/// `cargo test --release --test simplex_agreement -- --ignored`.
+#[test]
+#[ignore = "large: about 10 minutes on 2 cores"]
+fn simplex_agrees_with_clarabel_on_ten_thousand_instances_per_size() {
+    let mut compared = 0;
+    for size in InstanceSize::BENCHMARKS {
+        for seed in 0..10_000u64 {
+            let p = variant(
+                &random_hand_problem(size, FrictionModel::default(), seed),
+                (seed % 4) as usize,
+            );
+            compared +=
+                compare(&p, seed, 4).unwrap_or_else(|e| panic!("{size:?} seed {seed}: {e}"));
+        }
+    }
+    println!("{compared} directions agree");
+}
