@@ -16,8 +16,8 @@ use tendongrasp::metric::instances::{
     random_abstract_problem, random_hand_problem, random_task, InstanceSize,
 };
 use tendongrasp::metric::{
-    constraint_violation, ClarabelSolver, DirectionSolution, DirectionSolver, DirectionStatus,
-    FrictionModel, Problem, PyramidForm, SimplexSolver,
+    constraint_violation, ClarabelSolver, DirectionSolver, DirectionStatus, FrictionModel, Problem,
+    PyramidForm, SimplexSolver,
 };
 
 /// The wrench of contact 0 pushing along its normal, and its opposite: directions along which a
@@ -33,32 +33,31 @@ fn contact_push(problem: &Problem) -> [Vector6<f64>; 2] {
 /// Compares the back ends over `directions` random task wrenches and contact 0's push, the
 /// simplex warm-starting from one direction to the next. Returns the number of directions
 /// compared.
+///
+/// α must agree to 1e-7 relative to the larger of |α| and the grasp's force scale (its largest
+/// optimal α over these directions): at α = 0 (a direction the grasp cannot push along at all)
+/// clarabel stops at about 1e-7 of that scale while the simplex lands on the exact 0.
 fn compare(problem: &Problem, seed: u64, directions: usize) -> Result<usize, String> {
     let mut clarabel = ClarabelSolver::new(problem, PyramidForm::Edges).unwrap();
     let mut simplex = SimplexSolver::new(problem).unwrap();
-    let (mut a, mut b) = (DirectionSolution::default(), DirectionSolution::default());
     let mut task = random_task(directions, seed);
     task.extend(contact_push(problem));
-    let count = task.len();
-    for s in task {
+    let mut pairs = Vec::with_capacity(task.len());
+    for s in &task {
         let s = s.normalize();
-        clarabel.solve_direction_into(&s, &mut a);
-        simplex.solve_direction_into(&s, &mut b);
+        let (a, b) = (clarabel.solve_direction(&s), simplex.solve_direction(&s));
         if a.status != b.status {
             return Err(format!(
                 "status {:?} (clarabel) vs {:?} (simplex) along {s:?}: {:?} / {:?}",
                 a.status, b.status, a.message, b.message
             ));
         }
-        if let (Some(x), Some(y)) = (a.alpha, b.alpha) {
-            if !close(x, y, 1e-7) {
-                return Err(format!("alpha {x} (clarabel) vs {y} (simplex) along {s:?}"));
-            }
+        if b.status == DirectionStatus::Optimal {
             let scale = b
                 .contact_forces
                 .iter()
                 .map(|f| f.amax())
-                .fold(y.abs().max(1.0), f64::max);
+                .fold(b.alpha.unwrap().abs().max(1.0), f64::max);
             let violation = constraint_violation(problem, &s, &b);
             if violation > 1e-9 * scale {
                 return Err(format!(
@@ -66,8 +65,20 @@ fn compare(problem: &Problem, seed: u64, directions: usize) -> Result<usize, Str
                 ));
             }
         }
+        pairs.push((s, a.alpha, b.alpha));
     }
-    Ok(count)
+    let force_scale = pairs
+        .iter()
+        .filter_map(|p| p.2)
+        .fold(1.0, |m: f64, a| m.max(a.abs()));
+    for (s, a, b) in pairs {
+        if let (Some(x), Some(y)) = (a, b) {
+            if (x - y).abs() > 1e-7 * force_scale.max(x.abs()) {
+                return Err(format!("alpha {x} (clarabel) vs {y} (simplex) along {s:?}"));
+            }
+        }
+    }
+    Ok(task.len())
 }
 
 fn config(cases: u32) -> Config {

@@ -29,7 +29,7 @@ const TOL_DUAL: f64 = 1e-9;
 /// Smallest pivot element accepted in the ratio test.
 const TOL_PIVOT: f64 = 1e-9;
 /// Pivots between two recomputations of `B⁻¹`.
-const REFACTOR_INTERVAL: usize = 64;
+const REFACTOR_INTERVAL: usize = 128;
 /// Devex reference weights are reset when one exceeds this.
 const DEVEX_RESET: f64 = 1e6;
 
