@@ -30,14 +30,25 @@ fn contact_push(problem: &Problem) -> [Vector6<f64>; 2] {
     [w, -w]
 }
 
+/// What a comparison found.
+#[derive(Debug, Default, Clone, Copy)]
+struct Agreement {
+    /// Directions compared.
+    directions: usize,
+    /// Directions where clarabel's α was off by more than the tolerance while the simplex's
+    /// optimum is feasible and certified by a duality gap below 1e-9 (clarabel's inaccuracy).
+    adjudicated: usize,
+}
+
 /// Compares the back ends over `directions` random task wrenches and contact 0's push, the
-/// simplex warm-starting from one direction to the next. Returns the number of directions
-/// compared.
+/// simplex warm-starting from one direction to the next.
 ///
-/// α must agree to 1e-7 relative to the larger of |α| and the grasp's force scale (its largest
-/// optimal α over these directions): at α = 0 (a direction the grasp cannot push along at all)
-/// clarabel stops at about 1e-7 of that scale while the simplex lands on the exact 0.
-fn compare(problem: &Problem, seed: u64, directions: usize) -> Result<usize, String> {
+/// Statuses must be equal; every simplex optimum must satisfy the constraints (checked
+/// independently, to 1e-9 of its scale); α must agree to 1e-7 relative to the larger of |α| and
+/// the grasp's force scale (its largest optimal α over these directions): at α = 0 clarabel
+/// stops about 1e-7 of that scale away while the simplex lands on the exact 0. Where α still
+/// differs, the simplex's duality-gap certificate decides (see [`Agreement::adjudicated`]).
+fn compare(problem: &Problem, seed: u64, directions: usize) -> Result<Agreement, String> {
     let mut clarabel = ClarabelSolver::new(problem, PyramidForm::Edges).unwrap();
     let mut simplex = SimplexSolver::new(problem).unwrap();
     let mut task = random_task(directions, seed);
@@ -52,6 +63,7 @@ fn compare(problem: &Problem, seed: u64, directions: usize) -> Result<usize, Str
                 a.status, b.status, a.message, b.message
             ));
         }
+        let mut certified = false;
         if b.status == DirectionStatus::Optimal {
             let scale = b
                 .contact_forces
@@ -64,21 +76,51 @@ fn compare(problem: &Problem, seed: u64, directions: usize) -> Result<usize, Str
                     "simplex optimum violates a constraint by {violation} along {s:?}"
                 ));
             }
+            certified = simplex.stats().fallbacks == 0 && simplex.last_duality_gap() <= 1e-9;
         }
-        pairs.push((s, a.alpha, b.alpha));
+        pairs.push((s, a.alpha, b.alpha, certified));
     }
     let force_scale = pairs
         .iter()
         .filter_map(|p| p.2)
         .fold(1.0, |m: f64, a| m.max(a.abs()));
-    for (s, a, b) in pairs {
+    let mut adjudicated = 0;
+    for (s, a, b, certified) in pairs {
         if let (Some(x), Some(y)) = (a, b) {
             if (x - y).abs() > 1e-7 * force_scale.max(x.abs()) {
-                return Err(format!("alpha {x} (clarabel) vs {y} (simplex) along {s:?}"));
+                if !certified {
+                    return Err(format!("alpha {x} (clarabel) vs {y} (simplex) along {s:?}"));
+                }
+                adjudicated += 1;
             }
         }
     }
-    Ok(task.len())
+    Ok(Agreement {
+        directions: task.len(),
+        adjudicated,
+    })
+}
+
+/// `instances` hands of each benchmark size, cycling through the variants, `directions` random
+/// wrenches each (plus contact 0's push); at most 0.5 % of the directions may be adjudicated.
+fn agreement_run(instances: u64, directions: usize) -> Agreement {
+    let mut total = Agreement::default();
+    for size in InstanceSize::BENCHMARKS {
+        for seed in 0..instances {
+            let kind = (seed % VARIANTS as u64) as usize;
+            let p = variant(
+                &random_hand_problem(size, FrictionModel::default(), seed),
+                kind,
+            );
+            let a = compare(&p, seed, directions)
+                .unwrap_or_else(|e| panic!("{size:?} seed {seed} variant {kind}: {e}"));
+            total.directions += a.directions;
+            total.adjudicated += a.adjudicated;
+        }
+    }
+    println!("{total:?}");
+    assert!(total.adjudicated * 200 <= total.directions, "{total:?}");
+    total
 }
 
 fn config(cases: u32) -> Config {
@@ -182,22 +224,16 @@ fn warm_starts_give_the_same_answers_as_cold_starts() {
     }
 }
 
-/// The large run: 10,000 instances of each benchmark size (a quarter of them in each of the
-/// hand variants 0–3), 4 directions each. Run with
-/// `cargo test --release --test simplex_agreement -- --ignored`.
 #[test]
-#[ignore = "large: about 10 minutes on 2 cores"]
+fn simplex_agrees_with_clarabel_on_every_variant() {
+    agreement_run(120, 4);
+}
+
+/// The large run: 10,000 instances of each benchmark size, cycling through the variants, 4
+/// random directions and contact 0's push each. Run with
+/// `cargo test --release --test simplex_agreement -- --ignored --nocapture`.
+#[test]
+#[ignore = "large: several minutes on 2 cores"]
 fn simplex_agrees_with_clarabel_on_ten_thousand_instances_per_size() {
-    let mut compared = 0;
-    for size in InstanceSize::BENCHMARKS {
-        for seed in 0..10_000u64 {
-            let p = variant(
-                &random_hand_problem(size, FrictionModel::default(), seed),
-                (seed % 4) as usize,
-            );
-            compared +=
-                compare(&p, seed, 4).unwrap_or_else(|e| panic!("{size:?} seed {seed}: {e}"));
-        }
-    }
-    println!("{compared} directions agree");
+    agreement_run(10_000, 4);
 }

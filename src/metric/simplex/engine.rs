@@ -715,6 +715,50 @@ impl Engine {
         })
     }
 
+    /// The relative duality gap of the current point, a certificate of optimality computed
+    /// afresh from the LP's data.
+    ///
+    /// For any duals `y`, weak duality bounds the optimum of `min cᵀx, Ax = b, l ≤ x ≤ u` from
+    /// below by `D(y) = bᵀy + Σ_j min(d_j l_j, d_j u_j)` with `d = c − Aᵀy` (−∞ if some `d_j`
+    /// needs an infinite bound). With the basis' duals `y = c_Bᵀ B⁻¹` (here `−` the row of `B⁻¹`
+    /// at α) and the primal value `P = −α`, the gap `(P − D) / (1 + |P| + |D|)` is 0 at an exact
+    /// optimum; a rounding-level gap proves the point optimal whatever path led to it.
+    pub fn duality_gap(&mut self, lp: &StandardLp) -> f64 {
+        let m = self.m;
+        match self.alpha_row {
+            Some(r) => {
+                for c in 0..m {
+                    self.y[c] = -self.binv[c * m + r];
+                }
+            }
+            None => self.y.iter_mut().for_each(|v| *v = 0.0),
+        }
+        let primal = -self.x[ALPHA];
+        let mut dual: f64 = lp.b.iter().zip(&self.y).map(|(b, y)| b * y).sum();
+        let scale = 1.0 + self.y.iter().fold(0.0f64, |s, v| s.max(v.abs()));
+        for j in 0..self.cols + lp.equality_rows {
+            let mut d = if j == ALPHA { -1.0 } else { 0.0 };
+            if j < self.cols {
+                let (rows, vals) = lp.column(j);
+                for (&r, &v) in rows.iter().zip(vals) {
+                    d -= self.y[r] * v;
+                }
+            } else {
+                d -= self.y[j - self.cols];
+            }
+            if d.abs() <= TOL_DUAL * scale {
+                continue;
+            }
+            let (l, u) = self.bounds(lp, j);
+            let bound = if d > 0.0 { l } else { u };
+            if !bound.is_finite() {
+                return f64::INFINITY;
+            }
+            dual += d * bound;
+        }
+        (primal - dual).abs() / (1.0 + primal.abs() + dual.abs())
+    }
+
     /// The largest violation of `A x = b` and of the bounds at the current values, each relative
     /// to `1 +` the magnitude of the terms involved.
     pub fn residual(&mut self, lp: &StandardLp) -> f64 {

@@ -5,8 +5,9 @@
 //! joint rows and one row per normal-force cap (two per soft contact). Between the task
 //! directions of a grasp only the α column changes: the optimal basis of one direction is the
 //! warm start of the next (one eta update of `B⁻¹` for the new column, then a composite phase 1
-//! repairs any infeasibility where it stands). Every optimum passes a residual check; a solve
-//! that fails it, or hits the iteration limit, is handed to clarabel and counted.
+//! repairs any infeasibility where it stands). Every optimum passes a residual check and a
+//! duality-gap certificate; a solve that fails them, or hits the iteration limit, is handed to
+//! clarabel and counted.
 
 mod engine;
 mod kernels;
@@ -25,6 +26,8 @@ use nalgebra::Vector6;
 
 /// Largest accepted relative residual of an optimum before it is recomputed or handed over.
 const RESIDUAL_TOLERANCE: f64 = 1e-8;
+/// Largest accepted relative duality gap of an optimum (see [`Engine::duality_gap`]).
+const GAP_TOLERANCE: f64 = 1e-9;
 
 /// What the simplex back end did, summed over its solves.
 #[derive(Debug, Clone, Copy, Default, PartialEq, Eq)]
@@ -110,7 +113,14 @@ impl SimplexSolver {
         self.iteration_limit = limit;
     }
 
-    /// Runs the engine from a warm or cold start and checks an optimum's residual.
+    /// Whether the engine's optimum is feasible (residual) and certified optimal (duality gap).
+    fn certified(&mut self) -> bool {
+        self.engine.residual(&self.lp) <= RESIDUAL_TOLERANCE
+            && self.engine.duality_gap(&self.lp) <= GAP_TOLERANCE
+    }
+
+    /// Runs the engine from a warm or cold start and checks an optimum; an optimum that fails
+    /// the checks is recomputed once from a fresh basis inverse.
     fn attempt(&mut self, cold: bool) -> EngineOutcome {
         let limit = self.iteration_limit;
         if cold {
@@ -119,19 +129,22 @@ impl SimplexSolver {
             self.engine.warm_start(&self.lp);
         }
         let outcome = self.engine.run(&self.lp, limit);
-        if outcome != EngineOutcome::Optimal || self.engine.residual(&self.lp) <= RESIDUAL_TOLERANCE
-        {
+        if outcome != EngineOutcome::Optimal || self.certified() {
             return outcome;
         }
         if self.engine.refresh(&self.lp) {
-            let again = self.engine.run(&self.lp, self.iteration_limit);
-            if again == EngineOutcome::Optimal
-                && self.engine.residual(&self.lp) <= RESIDUAL_TOLERANCE
-            {
+            let again = self.engine.run(&self.lp, limit);
+            if again == EngineOutcome::Optimal && self.certified() {
                 return again;
             }
         }
         EngineOutcome::Failed
+    }
+
+    /// The relative duality gap of the last optimum (at most 1e-9, or the solve was handed to
+    /// clarabel): the simplex's certificate that its α is the maximum.
+    pub fn last_duality_gap(&mut self) -> f64 {
+        self.engine.duality_gap(&self.lp)
     }
 
     fn hand_over(&mut self, s: &Vector6<f64>, out: &mut DirectionSolution) {
