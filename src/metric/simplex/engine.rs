@@ -205,17 +205,6 @@ impl Engine {
         }
     }
 
-    /// `out = vᵀ A` over the LP's columns, as a sweep over the rows with `v_r ≠ 0`.
-    #[inline(always)]
-    fn row_product(lp: &StandardLp, v: &[f64], out: &mut [f64]) {
-        out.iter_mut().for_each(|o| *o = 0.0);
-        for (r, &vr) in v.iter().enumerate() {
-            if vr != 0.0 {
-                axpy(vr, lp.row(r), out);
-            }
-        }
-    }
-
     /// Replaces the basis column at row `r` by the column whose `B⁻¹`-image is in `w`:
     /// `B⁻¹ ← E B⁻¹` with `E` the identity whose column r is `(−w_i / w_r, …, 1 / w_r, …)`.
     #[inline(always)]
@@ -425,7 +414,7 @@ impl Engine {
         } else {
             self.y.iter_mut().for_each(|v| *v = 0.0);
         }
-        Self::row_product(lp, &self.y, &mut self.d);
+        lp.transposed_product(&self.y, &mut self.d);
         self.d.iter_mut().for_each(|v| *v = -*v);
         if !phase1 {
             self.d[ALPHA] -= 1.0;
@@ -616,7 +605,7 @@ impl Engine {
         for c in 0..m {
             self.y[c] = self.binv[c * m + r];
         }
-        Self::row_product(lp, &self.y, &mut self.pivot_row);
+        lp.transposed_product(&self.y, &mut self.pivot_row);
     }
 
     /// Devex weights and reduced costs after `q` enters at row `r` and `out` leaves, from the

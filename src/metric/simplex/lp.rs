@@ -14,23 +14,22 @@
 //! The first `6 + dof` rows are equalities without a slack; the simplex gives each an implicit
 //! artificial variable fixed at 0.
 
+use super::kernels::axpy;
 use crate::metric::layout::{VariableLayout, ALPHA};
 use crate::metric::parametrisation::PyramidForm;
 use crate::metric::problem::Problem;
-use nalgebra::Vector6;
+use nalgebra::{Matrix3, Vector3, Vector6};
 
 /// A bounded LP whose column 0 (α) holds `−s` in the six wrench rows.
 ///
-/// The matrix is stored twice: densely, row-major, for the products `yᵀA` (vectorised sweeps
-/// over rows), and by columns with its nonzeros only (CSC) for `B⁻¹ a_j` and `N x_N`.
+/// The matrix is stored by columns with its nonzeros only (CSC), and again in the form that
+/// makes the products `Aᵀv` (which dominate the simplex) cheapest, see [`Transpose`].
 #[derive(Debug, Clone)]
 pub struct StandardLp {
     /// Number of rows.
     pub rows: usize,
     /// Number of columns (layout variables and slacks).
     pub cols: usize,
-    /// The matrix, row-major: element (r, j) at `r * cols + j`.
-    pub a: Vec<f64>,
     /// CSC column pointers of the nonzeros; column 0 (α) always holds its six wrench rows, in
     /// order, at positions 0..6.
     pub col_start: Vec<usize>,
@@ -48,6 +47,76 @@ pub struct StandardLp {
     pub equality_rows: usize,
     /// Where the metric's quantities sit among the columns.
     pub layout: VariableLayout,
+    /// How `Aᵀv` is computed.
+    transpose: Transpose,
+}
+
+/// Two ways to compute `Aᵀv`, the cheaper one chosen per LP by counting operations:
+/// - `Dense`: a vectorised sweep `Σ_r v_r A_r` over the rows (best for small hands, where the
+///   matrix is small and fairly dense);
+/// - `Structured`: contact j's edges are the columns `C_j e_k` of one small matrix `C_j` (its
+///   wrench map, joint rows and cap/soft rows), so `(Aᵀv)_k = (C_jᵀ v)·e_k` costs one `C_jᵀ v`
+///   per contact and a 3-vector dot per edge; the other columns are sparse dots.
+#[derive(Debug, Clone)]
+enum Transpose {
+    Dense {
+        /// The matrix, row-major.
+        rows: Vec<f64>,
+    },
+    Structured {
+        /// The contacts' edge columns, by contact.
+        groups: Vec<EdgeGroup>,
+        /// Columns not in a group (α, torsions, activations, slacks), in order.
+        loose: Vec<usize>,
+    },
+}
+
+/// The edge columns `first..first + edges.len()` of one contact: column `first + k` is `C e_k`.
+#[derive(Debug, Clone)]
+struct EdgeGroup {
+    first: usize,
+    edges: Vec<Vector3<f64>>,
+    /// The nonzero rows of `C`: row index and the row (a 3-vector).
+    rows: Vec<(usize, Vector3<f64>)>,
+}
+
+impl EdgeGroup {
+    /// Recovers `C` from the dense matrix `a` (row-major, `cols` wide) through three independent
+    /// edges, `C = [a_0 a_1 a_2] [e_0 e_1 e_2]⁻¹`, and checks that it reproduces every edge
+    /// column. `None` for fewer than three edges or if the check fails.
+    fn recover(
+        a: &[f64],
+        rows: usize,
+        cols: usize,
+        first: usize,
+        edges: &[Vector3<f64>],
+    ) -> Option<Self> {
+        if edges.len() < 3 {
+            return None;
+        }
+        let e = Matrix3::from_columns(&[edges[0], edges[1], edges[2]]);
+        let e_inv = e.try_inverse()?;
+        let mut group_rows = Vec::new();
+        for r in 0..rows {
+            let at = |k: usize| a[r * cols + first + k];
+            let row = Vector3::new(at(0), at(1), at(2)).transpose() * e_inv;
+            let row = row.transpose();
+            let scale = (0..edges.len()).map(|k| at(k).abs()).fold(0.0, f64::max);
+            for (k, edge) in edges.iter().enumerate() {
+                if (row.dot(edge) - at(k)).abs() > 1e-12 * (1.0 + scale) {
+                    return None;
+                }
+            }
+            if scale > 0.0 {
+                group_rows.push((r, row));
+            }
+        }
+        Some(EdgeGroup {
+            first,
+            edges: edges.to_vec(),
+            rows: group_rows,
+        })
+    }
 }
 
 impl StandardLp {
@@ -121,10 +190,36 @@ impl StandardLp {
             }
             col_start.push(col_rows.len());
         }
+        let mut groups = Vec::new();
+        let mut grouped = vec![false; cols];
+        for (j, p) in layout.params.iter().enumerate() {
+            let first = layout.force_offset[j];
+            if let Some(g) = EdgeGroup::recover(&a, rows, cols, first, &p.basis) {
+                grouped[first..first + p.dim()]
+                    .iter_mut()
+                    .for_each(|x| *x = true);
+                groups.push(g);
+            }
+        }
+        let loose: Vec<usize> = (0..cols).filter(|&c| !grouped[c]).collect();
+        // Operation counts: the dense sweep runs 4 lanes wide; the structured form is scalar.
+        let structured_ops: usize = groups
+            .iter()
+            .map(|g: &EdgeGroup| 3 * (g.rows.len() + g.edges.len()))
+            .sum::<usize>()
+            + loose
+                .iter()
+                .map(|&c| col_start[c + 1] - col_start[c])
+                .sum::<usize>();
+        let transpose = if rows * cols / 4 <= structured_ops {
+            Transpose::Dense { rows: a }
+        } else {
+            Transpose::Structured { groups, loose }
+        };
         let mut lp = StandardLp {
             rows,
             cols,
-            a,
+            transpose,
             col_start,
             col_rows,
             col_vals,
@@ -141,8 +236,40 @@ impl StandardLp {
     /// Sets the α column to `−s`.
     pub fn set_direction(&mut self, s: &Vector6<f64>) {
         for r in 0..6 {
-            self.a[r * self.cols + ALPHA] = -s[r];
             self.col_vals[r] = -s[r];
+            if let Transpose::Dense { rows } = &mut self.transpose {
+                rows[r * self.cols + ALPHA] = -s[r];
+            }
+        }
+    }
+
+    /// `out = Aᵀ v`.
+    #[inline(always)]
+    pub fn transposed_product(&self, v: &[f64], out: &mut [f64]) {
+        match &self.transpose {
+            Transpose::Dense { rows } => {
+                out.iter_mut().for_each(|o| *o = 0.0);
+                for (row, &vr) in rows.chunks_exact(self.cols).zip(v) {
+                    if vr != 0.0 {
+                        axpy(vr, row, out);
+                    }
+                }
+            }
+            Transpose::Structured { groups, loose } => {
+                for g in groups {
+                    let mut c = Vector3::zeros();
+                    for (r, row) in &g.rows {
+                        c += row * v[*r];
+                    }
+                    for (o, e) in out[g.first..].iter_mut().zip(&g.edges) {
+                        *o = c.dot(e);
+                    }
+                }
+                for &j in loose {
+                    let (rows, vals) = self.column(j);
+                    out[j] = rows.iter().zip(vals).map(|(&r, &a)| v[r] * a).sum();
+                }
+            }
         }
     }
 
@@ -151,11 +278,5 @@ impl StandardLp {
     pub fn column(&self, j: usize) -> (&[usize], &[f64]) {
         let (a, b) = (self.col_start[j], self.col_start[j + 1]);
         (&self.col_rows[a..b], &self.col_vals[a..b])
-    }
-
-    /// Row `r` of the matrix.
-    #[inline(always)]
-    pub fn row(&self, r: usize) -> &[f64] {
-        &self.a[r * self.cols..(r + 1) * self.cols]
     }
 }
