@@ -1,5 +1,6 @@
 //! Command-line arguments and dispatch.
 
+mod object;
 mod solve;
 
 use clap::{Parser, Subcommand};
@@ -16,12 +17,16 @@ pub struct Cli {
 enum Command {
     /// Solve a raw metric problem file: the largest wrench along each task wrench, and Q.
     Solve(solve::SolveArgs),
+    /// Inspect and sample object meshes (OBJ, STL, PLY).
+    #[command(subcommand)]
+    Object(object::ObjectCommand),
 }
 
 /// Runs the parsed command.
 pub fn run(cli: Cli) -> anyhow::Result<()> {
     match cli.command {
         Command::Solve(args) => solve::run(args),
+        Command::Object(command) => object::run(command),
     }
 }
 
