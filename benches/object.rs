@@ -1,5 +1,6 @@
-//! Object queries: closest points and capsule penetration on a 100k-triangle mesh, and surface
-//! sampling throughput.
+//! Object queries on a 100k-triangle mesh (a 50 mm sphere), at points within 1 cm inside to
+//! 2 cm outside its surface, where a hand's colliders are during contact detection: closest
+//! points, signed distances, capsule penetration; and surface sampling throughput.
 
 use criterion::{criterion_group, criterion_main, Criterion, Throughput};
 use nalgebra::{Isometry3, Point3, Vector3};
@@ -10,7 +11,7 @@ use tendongrasp::object::shapes::sphere;
 use tendongrasp::object::{repair, sample_even, sample_surface, Collider, ObjectShape};
 
 fn queries(c: &mut Criterion) {
-    let (mesh, report) = repair(&sphere(0.05, 223));
+    let (mesh, report) = repair(&sphere(0.05, 158));
     let triangles = mesh.triangles.len();
     let shape = ObjectShape::new(mesh, report.watertight()).unwrap();
     let mut rng = ChaCha8Rng::seed_from_u64(1);

@@ -3,7 +3,7 @@
 use super::error::ObjectError;
 use super::mesh::TriangleMesh;
 use nalgebra::{Isometry3, Point3, Vector3};
-use parry3d_f64::query::{PointQuery, PointQueryWithLocation, Ray, RayCast};
+use parry3d_f64::query::{PointQueryWithLocation, Ray, RayCast};
 use parry3d_f64::shape::{Ball, Capsule, ConvexPolyhedron, Cuboid, Shape, TriMesh, TriMeshFlags};
 
 /// A point on the object's surface with the outward normal of the triangle it lies on (face
@@ -135,30 +135,40 @@ impl ObjectShape {
 
     /// The closest surface point to `p`.
     pub fn closest_point(&self, p: &Point3<f64>) -> SurfacePoint {
+        self.project(p).0
+    }
+
+    /// The closest surface point and whether `p` is inside (meaningful for watertight meshes,
+    /// whose BVH carries pseudo-normals): one BVH descent for both.
+    fn project(&self, p: &Point3<f64>) -> (SurfacePoint, bool) {
         let (projection, (triangle, _)) =
             self.trimesh.project_local_point_and_get_location(p, false);
         let triangle = triangle as usize;
-        SurfacePoint {
+        let point = SurfacePoint {
             point: projection.point,
             normal: self.mesh.face_normal(triangle),
             triangle,
             distance: (projection.point - p).norm(),
-        }
+        };
+        (point, projection.is_inside)
     }
 
     /// Whether `p` is inside the solid (watertight meshes only).
     pub fn contains(&self, p: &Point3<f64>) -> Result<bool, ObjectError> {
-        if !self.watertight {
-            return Err(ObjectError::NotWatertight("an inside test"));
-        }
-        Ok(self.trimesh.contains_local_point(p))
+        Ok(self.signed_distance(p)? < 0.0)
     }
 
     /// Signed distance from `p` to the surface: negative inside (watertight meshes only).
     pub fn signed_distance(&self, p: &Point3<f64>) -> Result<f64, ObjectError> {
-        let inside = self.contains(p)?;
-        let d = self.closest_point(p).distance;
-        Ok(if inside { -d } else { d })
+        if !self.watertight {
+            return Err(ObjectError::NotWatertight("an inside test"));
+        }
+        let (surface, inside) = self.project(p);
+        Ok(if inside {
+            -surface.distance
+        } else {
+            surface.distance
+        })
     }
 
     /// The first surface point hit by the ray `origin + t·direction`, `0 ≤ t ≤ max_distance`
@@ -213,10 +223,13 @@ impl ObjectShape {
         let (core, radius) = collider.core();
         core.iter()
             .map(|x| {
-                let x = pose * x;
-                let inside = self.trimesh.contains_local_point(&x);
-                let d = self.closest_point(&x).distance;
-                radius - if inside { -d } else { d }
+                let (surface, inside) = self.project(&(pose * x));
+                radius
+                    - if inside {
+                        -surface.distance
+                    } else {
+                        surface.distance
+                    }
             })
             .fold(0.0, f64::max)
     }
