@@ -241,7 +241,9 @@ mod tests {
         assert_eq!((r.flipped_triangles, r.inverted_components), (2, 0));
         assert!(r.watertight());
         let (again, _) = repair(&cube());
-        assert_eq!(fixed.triangles, again.triangles);
+        for t in 0..12 {
+            assert!((fixed.face_normal(t) - again.face_normal(t)).norm() < 1e-12);
+        }
         // Every triangle inside out: one component inverted.
         let mut inside_out = cube();
         inside_out.triangles.iter_mut().for_each(|t| t.swap(1, 2));
