@@ -6,23 +6,13 @@ mod common;
 use common::{close, solve};
 use nalgebra::{DMatrix, Rotation3, Vector3, Vector6};
 use proptest::prelude::*;
-use proptest::test_runner::{Config, RngSeed};
 use tendongrasp::metric::instances::{
     random_abstract_problem, random_hand_problem, random_task, InstanceSize,
 };
 use tendongrasp::metric::{
-    constraint_violation, Contact, DirectionStatus, FrictionModel, Problem, PyramidForm,
-    Transmission,
+    constraint_violation, direction_solver, Backend, Contact, DirectionStatus, FrictionModel,
+    Problem, PyramidForm, Transmission,
 };
-
-fn config(cases: u32) -> Config {
-    Config {
-        cases,
-        rng_seed: RngSeed::Fixed(20061009),
-        failure_persistence: None,
-        ..Config::default()
-    }
-}
 
 fn size() -> impl Strategy<Value = InstanceSize> {
     prop_oneof![
@@ -33,8 +23,16 @@ fn size() -> impl Strategy<Value = InstanceSize> {
 }
 
 /// α along `s` if optimal.
+/// α along `s` from clarabel with the pyramid in `form`.
 fn alpha_of(p: &Problem, s: &Vector6<f64>, form: PyramidForm) -> (DirectionStatus, Option<f64>) {
     let sol = solve(p, s, form);
+    (sol.status, sol.alpha)
+}
+
+/// α along `s` from the default back end (the simplex for pyramids, clarabel for cones).
+fn alpha(p: &Problem, s: &Vector6<f64>) -> (DirectionStatus, Option<f64>) {
+    let mut solver = direction_solver(p, Backend::Auto).unwrap();
+    let sol = solver.solve_direction(&s.normalize());
     (sol.status, sol.alpha)
 }
 
@@ -95,7 +93,7 @@ fn rotate_wrench(r: &Rotation3<f64>, w: &Vector6<f64>) -> Vector6<f64> {
 }
 
 proptest! {
-    #![proptest_config(config(64))]
+    #![proptest_config(common::proptest_config(64))]
 
     #[test]
     fn scaling_actuation_by_k_scales_every_alpha_by_k(
@@ -104,8 +102,8 @@ proptest! {
         let p = random_hand_problem(size, FrictionModel::default(), seed);
         let scaled = p.with_actuation_scaled(k).unwrap();
         for s in random_task(3, seed ^ 1) {
-            let (st, a) = alpha_of(&p, &s, PyramidForm::Facets);
-            let (st_k, a_k) = alpha_of(&scaled, &s, PyramidForm::Facets);
+            let (st, a) = alpha(&p, &s);
+            let (st_k, a_k) = alpha(&scaled, &s);
             prop_assert_eq!(st, st_k);
             if let (Some(a), Some(a_k)) = (a, a_k) {
                 prop_assert!(close(a_k, k * a, 1e-7), "{} vs {}", a_k, k * a);
@@ -123,8 +121,8 @@ proptest! {
             let p = with_explicit_tangents(&random_hand_problem(size, model, seed));
             let q = rotated(&p, &r);
             for s in random_task(3, seed ^ 2) {
-                let (st, a) = alpha_of(&p, &s, PyramidForm::Facets);
-                let (st_r, a_r) = alpha_of(&q, &rotate_wrench(&r, &s), PyramidForm::Facets);
+                let (st, a) = alpha(&p, &s);
+                let (st_r, a_r) = alpha(&q, &rotate_wrench(&r, &s));
                 prop_assert_eq!(st, st_r);
                 if let (Some(a), Some(a_r)) = (a, a_r) {
                     prop_assert!(close(a, a_r, 1e-6), "{} vs {}", a, a_r);
@@ -154,8 +152,8 @@ proptest! {
             Some(Transmission { jacobian: j, actuation: t.actuation.clone() })).unwrap();
         for (less, more) in [(&small, &big), (&hand, &hand_plus)] {
             for s in random_task(3, seed ^ 3) {
-                let (_, a) = alpha_of(less, &s, PyramidForm::Facets);
-                let (st_more, a_more) = alpha_of(more, &s, PyramidForm::Facets);
+                let (_, a) = alpha(less, &s);
+                let (st_more, a_more) = alpha(more, &s);
                 if let Some(a) = a {
                     match a_more {
                         Some(b) => prop_assert!(b >= a - 1e-7 * a.abs().max(1.0), "{} < {}", b, a),
@@ -173,7 +171,7 @@ proptest! {
     fn inscribed_pyramid_is_sandwiched_between_cones(size in size(), seed in any::<u64>()) {
         let p = random_hand_problem(size, FrictionModel::Cone, seed);
         for s in random_task(2, seed ^ 4) {
-            let Some(hi) = alpha_of(&p, &s, PyramidForm::Facets).1 else { continue };
+            let Some(hi) = alpha(&p, &s).1 else { continue };
             let tol = 1e-7 * hi.abs().max(1.0);
             let mut previous = f64::NEG_INFINITY;
             for sides in [4usize, 8, 64] {
@@ -183,8 +181,8 @@ proptest! {
                 let inner = Problem::new(inner_contacts, p.wrench_origin(), FrictionModel::Cone,
                     p.transmission().cloned()).unwrap();
                 let pyramid = p.with_friction_model(FrictionModel::Pyramid { sides }).unwrap();
-                let lo = alpha_of(&inner, &s, PyramidForm::Facets).1.unwrap();
-                let mid = alpha_of(&pyramid, &s, PyramidForm::Facets).1.unwrap();
+                let lo = alpha(&inner, &s).1.unwrap();
+                let mid = alpha(&pyramid, &s).1.unwrap();
                 prop_assert!(lo <= mid + tol && mid <= hi + tol, "m={}: {} {} {}", sides, lo, mid, hi);
                 prop_assert!(mid >= previous - tol, "m={}: {} < {}", sides, mid, previous);
                 previous = mid;

@@ -31,6 +31,31 @@ fn close(a: f64, b: f64, rel: f64) -> bool {
     (a - b).abs() <= rel * a.abs().max(b.abs())
 }
 
+/// The fraction of `n` seeded uniform points of the box `[lo, hi]` that `shape` puts inside, and
+/// the fraction the exact `volume` predicts with its binomial standard deviation.
+fn inside_fraction(
+    shape: &ObjectShape,
+    volume: f64,
+    [lo, hi]: [Point3<f64>; 2],
+    n: usize,
+    seed: u64,
+) -> (f64, f64, f64) {
+    let mut rng = ChaCha8Rng::seed_from_u64(seed);
+    let inside = (0..n)
+        .filter(|_| {
+            let p = Point3::new(
+                rng.random_range(lo.x..hi.x),
+                rng.random_range(lo.y..hi.y),
+                rng.random_range(lo.z..hi.z),
+            );
+            shape.contains(&p).unwrap()
+        })
+        .count();
+    let fraction = volume / (hi - lo).product();
+    let sigma = (fraction * (1.0 - fraction) / n as f64).sqrt();
+    (inside as f64 / n as f64, fraction, sigma)
+}
+
 #[test]
 fn box_mass_properties_match_closed_forms() {
     let (hx, hy, hz) = (0.05, 0.03, 0.02);
@@ -97,24 +122,9 @@ fn mug_volume_agrees_with_a_monte_carlo_estimate_from_inside_tests() {
     let volume = MassProperties::with_mass(&mesh, &report, 1.0)
         .unwrap()
         .volume;
-    let [lo, hi] = mesh.bounds();
+    let bounds = mesh.bounds();
     let shape = ObjectShape::new(mesh, true).unwrap();
-    let mut rng = ChaCha8Rng::seed_from_u64(5);
-    let n = 40_000;
-    let inside = (0..n)
-        .filter(|_| {
-            let p = Point3::new(
-                rng.random_range(lo.x..hi.x),
-                rng.random_range(lo.y..hi.y),
-                rng.random_range(lo.z..hi.z),
-            );
-            shape.contains(&p).unwrap()
-        })
-        .count();
-    let box_volume = (hi - lo).product();
-    let fraction = volume / box_volume;
-    let sigma = (fraction * (1.0 - fraction) / n as f64).sqrt();
-    let estimate = inside as f64 / n as f64;
+    let (estimate, fraction, sigma) = inside_fraction(&shape, volume, bounds, 40_000, 5);
     assert!(
         (estimate - fraction).abs() < 4.0 * sigma,
         "{estimate} vs {fraction} ± {sigma}"
@@ -523,25 +533,12 @@ fn ycb_meshes_load_and_their_volumes_check_out() {
         let (mesh, r) = repair(&loaded.mesh);
         assert!(r.watertight(), "{name}: {r:?}");
         let volume = MassProperties::with_mass(&mesh, &r, 1.0).unwrap().volume;
-        let [lo, hi] = mesh.bounds();
+        let bounds = mesh.bounds();
         let shape = ObjectShape::new(mesh, true).unwrap();
-        let mut rng = ChaCha8Rng::seed_from_u64(9);
-        let n = 20_000;
-        let inside = (0..n)
-            .filter(|_| {
-                let p = Point3::new(
-                    rng.random_range(lo.x..hi.x),
-                    rng.random_range(lo.y..hi.y),
-                    rng.random_range(lo.z..hi.z),
-                );
-                shape.contains(&p).unwrap()
-            })
-            .count();
-        let fraction = volume / (hi - lo).product();
-        let sigma = (fraction * (1.0 - fraction) / n as f64).sqrt();
+        let (estimate, fraction, sigma) = inside_fraction(&shape, volume, bounds, 20_000, 9);
         assert!(
-            (inside as f64 / n as f64 - fraction).abs() < 4.0 * sigma,
-            "{name}"
+            (estimate - fraction).abs() < 4.0 * sigma,
+            "{name}: {estimate} vs {fraction}"
         );
     }
 }

@@ -11,7 +11,6 @@ mod common;
 use common::{close, variant, VARIANTS};
 use nalgebra::Vector6;
 use proptest::prelude::*;
-use proptest::test_runner::{Config, RngSeed};
 use tendongrasp::metric::instances::{
     random_abstract_problem, random_hand_problem, random_task, InstanceSize,
 };
@@ -123,17 +122,8 @@ fn agreement_run(instances: u64, directions: usize) -> Agreement {
     total
 }
 
-fn config(cases: u32) -> Config {
-    Config {
-        cases,
-        rng_seed: RngSeed::Fixed(2006),
-        failure_persistence: None,
-        ..Config::default()
-    }
-}
-
 proptest! {
-    #![proptest_config(config(600))]
+    #![proptest_config(common::proptest_config(600))]
 
     #[test]
     fn simplex_agrees_with_clarabel_on_random_hands(

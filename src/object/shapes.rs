@@ -81,6 +81,16 @@ impl Loft {
         }
     }
 
+    /// Joins two rings of vertex indices of equal length, corner k to corner k, by quads.
+    fn join(&mut self, from: &[u32], to: &[u32]) {
+        let n = from.len();
+        for k in 0..n {
+            let (p0, p1, q0, q1) = (from[k], from[(k + 1) % n], to[k], to[(k + 1) % n]);
+            self.triangles.push([p0, q0, q1]);
+            self.triangles.push([p0, q1, p1]);
+        }
+    }
+
     fn vertex(&self, ring: usize, segment: usize) -> u32 {
         self.ring_start[ring] + (segment as u32) % self.segments
     }
@@ -243,16 +253,7 @@ pub fn mug() -> TriangleMesh {
             }
             [start, start + 1, start + 2, start + 3]
         };
-        for k in 0..4 {
-            let (p0, p1, q0, q1) = (
-                previous[k],
-                previous[(k + 1) % 4],
-                ring[k],
-                ring[(k + 1) % 4],
-            );
-            loft.triangles.push([p0, q0, q1]);
-            loft.triangles.push([p0, q1, p1]);
-        }
+        loft.join(&previous, &ring);
         previous = ring;
     }
     loft.mesh()
@@ -346,11 +347,7 @@ pub fn hammer() -> TriangleMesh {
         loft.vertices.push(Point3::new(p.x, 0.0, p.z));
     }
     let bottom = [start, start + 1, start + 2, start + 3];
-    for k in 0..4 {
-        let (p0, p1, q0, q1) = (hole[k], hole[(k + 1) % 4], bottom[k], bottom[(k + 1) % 4]);
-        loft.triangles.push([p0, q0, q1]);
-        loft.triangles.push([p0, q1, p1]);
-    }
+    loft.join(&hole, &bottom);
     loft.triangles.push([bottom[0], bottom[2], bottom[1]]);
     loft.triangles.push([bottom[0], bottom[3], bottom[2]]);
     loft.mesh()

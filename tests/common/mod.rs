@@ -37,6 +37,7 @@ pub fn close(a: f64, b: f64, tol: f64) -> bool {
 }
 
 use nalgebra::DMatrix;
+use proptest::test_runner::{Config, RngSeed};
 use tendongrasp::metric::{
     Contact, DirectionSolver, DirectionStatus, FrictionModel, SimplexSolver, Transmission,
 };
@@ -130,3 +131,13 @@ pub fn variant(problem: &Problem, kind: usize) -> Problem {
 
 /// Number of variants of [`variant`].
 pub const VARIANTS: usize = 8;
+
+/// A seeded proptest configuration with `cases` cases and no failure files.
+pub fn proptest_config(cases: u32) -> Config {
+    Config {
+        cases,
+        rng_seed: RngSeed::Fixed(2006),
+        failure_persistence: None,
+        ..Config::default()
+    }
+}
