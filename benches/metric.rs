@@ -5,7 +5,10 @@
 //!   warm-starting each direction from the previous one's basis (the first is cold); divide by
 //!   12 for the time per direction;
 //! - `quality12/build`: a whole grasp evaluation: the solver built from the problem, then
-//!   `evaluate_quality` over the 12 wrenches with its full result.
+//!   `evaluate_quality` over the 12 wrenches with its full result;
+//! - `quality12/candidate`: the simplex in a search: the solver moved to a neighbouring grasp
+//!   (`update_problem`: the LP rebuilt, each task wrench's basis kept) and the 12 wrenches
+//!   re-solved, each from its own basis for the previous grasp.
 //!
 //! Pyramid m = 8 for both back ends; the exact cone for clarabel only.
 
@@ -146,5 +149,57 @@ fn quality_build(c: &mut Criterion) {
     group.finish();
 }
 
-criterion_group!(benches, direction_cold, quality_solve, quality_build);
+fn quality_candidate(c: &mut Criterion) {
+    let mut group = c.benchmark_group("quality12/candidate");
+    let task = unit(&random_task(TASK_WRENCHES, SEED));
+    for size in InstanceSize::BENCHMARKS {
+        let base = random_hand_problem(size, PYRAMID, SEED);
+        // Two neighbouring grasps: every contact moved by 0.3 mm.
+        let moved = |d: f64| {
+            let contacts = base
+                .contacts()
+                .iter()
+                .map(|c| tendongrasp::metric::Contact {
+                    position: c.position + nalgebra::Vector3::new(d, -d, d),
+                    ..c.clone()
+                })
+                .collect();
+            Problem::new(
+                contacts,
+                base.wrench_origin(),
+                PYRAMID,
+                base.transmission().cloned(),
+            )
+            .unwrap()
+        };
+        let candidates = [moved(0.0), moved(3e-4)];
+        let mut solver = SimplexSolver::new(&candidates[0]).unwrap();
+        let mut out = DirectionSolution::default();
+        for (k, s) in task.iter().enumerate() {
+            solver.solve_task_direction(k, s, &mut out);
+        }
+        let mut i = 0;
+        group.bench_function(BenchmarkId::new("simplex/pyramid8", label(size)), |b| {
+            b.iter(|| {
+                i += 1;
+                solver.update_problem(&candidates[i % 2]).unwrap();
+                let mut q = f64::INFINITY;
+                for (k, s) in task.iter().enumerate() {
+                    solver.solve_task_direction(k, s, &mut out);
+                    q = q.min(out.alpha.unwrap_or(f64::INFINITY));
+                }
+                black_box(q)
+            })
+        });
+    }
+    group.finish();
+}
+
+criterion_group!(
+    benches,
+    direction_cold,
+    quality_solve,
+    quality_build,
+    quality_candidate
+);
 criterion_main!(benches);

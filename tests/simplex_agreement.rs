@@ -15,8 +15,8 @@ use tendongrasp::metric::instances::{
     random_abstract_problem, random_hand_problem, random_task, InstanceSize,
 };
 use tendongrasp::metric::{
-    constraint_violation, ClarabelSolver, DirectionSolver, DirectionStatus, FrictionModel, Problem,
-    PyramidForm, SimplexSolver,
+    constraint_violation, evaluate_quality, ClarabelSolver, Contact, DirectionSolver,
+    DirectionStatus, FrictionModel, Problem, PyramidForm, SimplexSolver, Transmission,
 };
 
 /// The wrench of contact 0 pushing along its normal, and its opposite: directions along which a
@@ -226,4 +226,58 @@ fn simplex_agrees_with_clarabel_on_every_variant() {
 #[ignore = "large: several minutes on 2 cores"]
 fn simplex_agrees_with_clarabel_on_ten_thousand_instances_per_size() {
     agreement_run(10_000, 4);
+}
+
+#[test]
+fn a_neighbouring_candidate_warm_starts_each_task_wrench_from_its_previous_basis() {
+    // One solver moved from candidate to candidate; `evaluate_quality` solves each task wrench
+    // from that wrench's optimal basis for the previous grasp.
+    let task = random_task(12, 11);
+    let base = random_hand_problem(InstanceSize::WHOLE_HAND, FrictionModel::default(), 11);
+    let mut solver = SimplexSolver::new(&base).unwrap();
+    evaluate_quality(&mut solver, &task).unwrap();
+    let (mut warm_pivots, mut cold_pivots) = (0, 0);
+    for step in 1..=5 {
+        // The next candidate: contacts moved by 0.2 mm per step, the Jacobian 1 % stronger.
+        let t = base.transmission().unwrap();
+        let contacts = base
+            .contacts()
+            .iter()
+            .map(|c| Contact {
+                position: c.position + nalgebra::Vector3::new(2e-4, -1e-4, 1e-4) * step as f64,
+                ..c.clone()
+            })
+            .collect();
+        let transmission = Transmission {
+            jacobian: &t.jacobian * (1.0 + 0.01 * step as f64),
+            actuation: t.actuation.clone(),
+        };
+        let candidate = Problem::new(
+            contacts,
+            base.wrench_origin(),
+            base.friction_model(),
+            Some(transmission),
+        )
+        .unwrap();
+        let before = solver.stats().pivots;
+        solver.update_problem(&candidate).unwrap();
+        let warm = evaluate_quality(&mut solver, &task).unwrap();
+        warm_pivots += solver.stats().pivots - before;
+        let mut fresh = SimplexSolver::new(&candidate).unwrap();
+        let reference = evaluate_quality(&mut fresh, &task).unwrap();
+        cold_pivots += fresh.stats().pivots;
+        for (a, b) in warm.directions.iter().zip(&reference.directions) {
+            assert_eq!(a.solution.status, b.solution.status);
+            if let (Some(x), Some(y)) = (a.solution.alpha, b.solution.alpha) {
+                assert!(close(x, y, 1e-9), "{x} vs {y}");
+            }
+        }
+    }
+    println!(
+        "pivots: {warm_pivots} warm across candidates, {cold_pivots} from the previous direction"
+    );
+    assert!(
+        4 * warm_pivots < cold_pivots,
+        "{warm_pivots} vs {cold_pivots}"
+    );
 }

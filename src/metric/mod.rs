@@ -49,6 +49,18 @@ pub trait DirectionSolver {
     /// are reused).
     fn solve_direction_into(&mut self, s: &Vector6<f64>, out: &mut DirectionSolution);
 
+    /// Maximises α along the unit direction `s` of task wrench `index`: the same as
+    /// [`DirectionSolver::solve_direction_into`], except that a solver may keep what it learns
+    /// per task wrench (the simplex keeps each wrench's optimal basis for the next grasp).
+    fn solve_task_direction(
+        &mut self,
+        _index: usize,
+        s: &Vector6<f64>,
+        out: &mut DirectionSolution,
+    ) {
+        self.solve_direction_into(s, out);
+    }
+
     /// Maximises α along the unit direction `s`.
     fn solve_direction(&mut self, s: &Vector6<f64>) -> DirectionSolution {
         let mut out = DirectionSolution::default();

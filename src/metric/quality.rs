@@ -46,9 +46,11 @@ pub fn evaluate_quality(
     }
     let directions: Vec<DirectionOutcome> = tasks
         .iter()
-        .map(|t| {
+        .enumerate()
+        .map(|(i, t)| {
             let norm = t.norm();
-            let solution = solver.solve_direction(&(t / norm));
+            let mut solution = DirectionSolution::default();
+            solver.solve_task_direction(i, &(t / norm), &mut solution);
             DirectionOutcome {
                 task: *t,
                 ratio: solution.alpha.map(|a| a / norm),

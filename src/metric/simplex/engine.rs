@@ -68,6 +68,15 @@ pub struct EngineCounters {
     pub cold_starts: usize,
 }
 
+/// A saved basis: which variable is basic in each row, where the others sit, and their values.
+#[derive(Debug, Clone, Default)]
+pub struct BasisSnapshot {
+    basis: Vec<usize>,
+    at: Vec<At>,
+    x: Vec<f64>,
+    alpha_row: Option<usize>,
+}
+
 /// A blocking basic variable found by the ratio test.
 #[derive(Debug, Clone, Copy)]
 struct Block {
@@ -109,6 +118,8 @@ pub struct Engine {
     known_feasible: bool,
     /// Run the AVX2 + FMA build.
     avx2: bool,
+    /// The LP's data changed since `B⁻¹` was computed (a new candidate of the same shape).
+    stale_inverse: bool,
     since_refactor: usize,
     has_basis: bool,
     counters: EngineCounters,
@@ -140,10 +151,50 @@ impl Engine {
             blocks: Vec::with_capacity(m),
             known_feasible: false,
             avx2: has_avx2_fma(),
+            stale_inverse: false,
             since_refactor: 0,
             has_basis: false,
             counters: EngineCounters::default(),
         }
+    }
+
+    /// Keeps the basis for an LP of the same shape whose data changed (a neighbouring grasp):
+    /// nonbasic variables move to their (possibly new) bounds and the next warm start
+    /// recomputes `B⁻¹`.
+    pub fn data_changed(&mut self, lp: &StandardLp) {
+        self.stale_inverse = true;
+        for j in 0..self.cols {
+            let (l, u) = (lp.lower[j], lp.upper[j]);
+            let (at, v) = match self.at[j] {
+                At::Basic => continue,
+                At::Upper if u.is_finite() => (At::Upper, u),
+                _ if l.is_finite() => (At::Lower, l),
+                _ if u.is_finite() => (At::Upper, u),
+                _ => (At::Zero, 0.0),
+            };
+            self.at[j] = at;
+            self.x[j] = v;
+        }
+        self.movable = (0..lp.cols).map(|j| lp.lower[j] != lp.upper[j]).collect();
+    }
+
+    /// Copies the current basis into `snapshot` (reusing its vectors).
+    pub fn save_basis(&self, snapshot: &mut BasisSnapshot) {
+        snapshot.basis.clone_from(&self.basis);
+        snapshot.at.clone_from(&self.at);
+        snapshot.x.clone_from(&self.x);
+        snapshot.alpha_row = self.alpha_row;
+    }
+
+    /// Takes up a saved basis (of an LP of this shape, maybe with other data) as the next warm
+    /// start; `B⁻¹` is recomputed then.
+    pub fn restore_basis(&mut self, snapshot: &BasisSnapshot, lp: &StandardLp) {
+        self.basis.clone_from(&snapshot.basis);
+        self.at.clone_from(&snapshot.at);
+        self.x.clone_from(&snapshot.x);
+        self.alpha_row = snapshot.alpha_row;
+        self.has_basis = true;
+        self.data_changed(lp);
     }
 
     /// Forgets the basis: the next start is cold.
@@ -366,7 +417,12 @@ impl Engine {
             return self.cold_start(lp);
         }
         self.d_valid = false;
-        if let Some(r) = self.alpha_row {
+        if self.stale_inverse {
+            self.stale_inverse = false;
+            if !self.refactor(lp) {
+                return self.cold_start(lp);
+            }
+        } else if let Some(r) = self.alpha_row {
             self.ftran(lp, ALPHA);
             let wmax = self.w.iter().fold(0.0f64, |s, v| s.max(v.abs()));
             if self.w[r].abs() > 1e-7 * wmax.max(1.0) {

@@ -20,7 +20,7 @@ use super::parametrisation::PyramidForm;
 use super::problem::Problem;
 use super::solution::{unbounded_message, DirectionSolution, DirectionStatus, INFEASIBLE_MESSAGE};
 use super::DirectionSolver;
-use engine::{Engine, EngineOutcome};
+use engine::{BasisSnapshot, Engine, EngineOutcome};
 use lp::StandardLp;
 use nalgebra::Vector6;
 
@@ -48,6 +48,17 @@ pub struct SimplexStats {
     pub fallbacks: usize,
 }
 
+/// The simplex solves pyramid problems only.
+fn check_pyramid(problem: &Problem) -> Result<(), MetricError> {
+    if problem.friction_model() == FrictionModel::Cone {
+        return Err(MetricError::invalid(
+            "friction_model",
+            "the simplex back end solves pyramid problems only; use clarabel for the exact cone",
+        ));
+    }
+    Ok(())
+}
+
 /// The simplex back end for one grasp (pyramid friction only).
 pub struct SimplexSolver {
     problem: Problem,
@@ -61,17 +72,18 @@ pub struct SimplexSolver {
     /// Contact forces along an unbounded ray.
     ray_forces: Vec<nalgebra::Vector3<f64>>,
     iteration_limit: usize,
+    /// Each task wrench's optimal basis from its last solve, and the LP version it was for.
+    slots: Vec<(BasisSnapshot, u64)>,
+    /// Incremented by every [`SimplexSolver::update_problem`].
+    version: u64,
+    /// Running mean of the pivots a warm start from the previous direction's basis takes.
+    warm_pivots: f64,
 }
 
 impl SimplexSolver {
     /// Builds the LP of `problem`, which must use the friction pyramid.
     pub fn new(problem: &Problem) -> Result<Self, MetricError> {
-        if problem.friction_model() == FrictionModel::Cone {
-            return Err(MetricError::invalid(
-                "friction_model",
-                "the simplex back end solves pyramid problems only; use clarabel for the exact cone",
-            ));
-        }
+        check_pyramid(problem)?;
         let lp = StandardLp::new(problem);
         let engine = Engine::new(&lp);
         Ok(SimplexSolver {
@@ -85,6 +97,9 @@ impl SimplexSolver {
             warm_starts: 0,
             has_transmission: problem.transmission().is_some(),
             ray_forces: Vec::new(),
+            slots: Vec::new(),
+            version: 0,
+            warm_pivots: 0.0,
         })
     }
 
@@ -100,6 +115,34 @@ impl SimplexSolver {
             refactorizations: c.refactorizations,
             fallbacks: self.fallbacks,
         }
+    }
+
+    /// Replaces the grasp by a neighbouring one (another candidate of a search) and keeps the
+    /// current basis as the warm start when the LPs have the same shape (contacts, friction
+    /// sides, joints, actuators, caps and soft contacts alike); otherwise starts afresh.
+    ///
+    /// Through [`DirectionSolver::solve_task_direction`] (which [`crate::metric::evaluate_quality`]
+    /// uses), every task wrench then warm-starts from its own optimal basis for the previous
+    /// candidate, typically a few pivots away; the bases are dropped when the shape changes.
+    pub fn update_problem(&mut self, problem: &Problem) -> Result<(), MetricError> {
+        check_pyramid(problem)?;
+        let lp = StandardLp::new(problem);
+        let same_shape = lp.rows == self.lp.rows
+            && lp.cols == self.lp.cols
+            && lp.equality_rows == self.lp.equality_rows;
+        self.iteration_limit = 50 * (lp.rows + lp.cols);
+        self.lp = lp;
+        self.problem = problem.clone();
+        self.fallback = None;
+        self.has_transmission = problem.transmission().is_some();
+        self.version += 1;
+        if same_shape && self.engine.has_basis() {
+            self.engine.data_changed(&self.lp);
+        } else {
+            self.engine = Engine::new(&self.lp);
+            self.slots.clear();
+        }
+        Ok(())
     }
 
     /// Forgets the current basis: the next solve starts cold.
@@ -168,6 +211,44 @@ impl SimplexSolver {
 }
 
 impl DirectionSolver for SimplexSolver {
+    /// Task wrench `index` warm-starts from its own basis of the previous candidate when the
+    /// problem was updated since its last solve, else from the previous direction's basis.
+    ///
+    /// Restoring a saved basis costs a recomputation of `B⁻¹` (about `2m³` operations for `m`
+    /// rows, against `m (m + n)` per pivot over `n` columns), so it is done only where warm
+    /// starts from the previous direction have been taking more pivots than that on average
+    /// (the larger hands; for the paper's two contacts a few pivots from the previous direction
+    /// are cheaper).
+    fn solve_task_direction(
+        &mut self,
+        index: usize,
+        s: &Vector6<f64>,
+        out: &mut DirectionSolution,
+    ) {
+        let (m, n) = (self.lp.rows as f64, self.lp.cols as f64);
+        let refactor_in_pivots = 2.0 * m * m * m / (m * (m + n));
+        let mut restored = false;
+        if let Some((snapshot, version)) = self.slots.get(index) {
+            if *version != self.version && self.warm_pivots > refactor_in_pivots {
+                self.engine.restore_basis(snapshot, &self.lp);
+                restored = true;
+            }
+        }
+        let (before, warm) = (self.engine.counters().pivots, self.engine.has_basis());
+        self.solve_direction_into(s, out);
+        if warm && !restored {
+            let pivots = (self.engine.counters().pivots - before) as f64;
+            self.warm_pivots = 0.8 * self.warm_pivots + 0.2 * pivots;
+        }
+        if self.slots.len() <= index {
+            self.slots
+                .resize_with(index + 1, || (BasisSnapshot::default(), u64::MAX));
+        }
+        let slot = &mut self.slots[index];
+        self.engine.save_basis(&mut slot.0);
+        slot.1 = self.version;
+    }
+
     fn solve_direction_into(&mut self, s: &Vector6<f64>, out: &mut DirectionSolution) {
         self.solves += 1;
         self.lp.set_direction(s);
