@@ -306,3 +306,39 @@ fn both_backends_give_the_same_quality_and_the_simplex_refuses_cones() {
     assert!(!out.status.success());
     assert!(String::from_utf8_lossy(&out.stderr).contains("simplex"));
 }
+
+/// The bundled tendon example: the planar two-link finger of the closed-form tests, its tip on a
+/// wall (l1 = 50 mm, l2 = 30 mm), a flexor (1 N·m) and extensor (0.6 N·m) on joint 1, an
+/// antagonistic pair (0.3 N·m) on joint 2. Pushing at φ from the wall normal needs
+/// τ1 = α (l1 cos φ − l2 sin φ) ≤ 1 and |τ2| = α l2 |sin φ| ≤ 0.3.
+#[test]
+fn bundled_finger_example_gives_the_hand_derived_forces() {
+    let out = tendongrasp(&["solve", "problems/two_link_finger.json", "--json"]);
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    let alpha = |i: usize| v["directions"][i]["alpha"].as_f64().unwrap();
+    let (l1, l2) = (0.05f64, 0.03f64);
+    let (p20, m15) = (20f64.to_radians(), (-15f64).to_radians());
+    let expected = [
+        1.0 / l1,
+        (1.0 / (l1 * p20.cos() - l2 * p20.sin())).min(0.3 / (l2 * p20.sin())),
+        (1.0 / (l1 * m15.cos() - l2 * m15.sin())).min(0.3 / (l2 * m15.sin().abs())),
+        0.0,
+    ];
+    for (i, want) in expected.iter().enumerate() {
+        assert!(
+            (alpha(i) - want).abs() < 1e-5 * want.max(1.0),
+            "direction {i}: {} vs {want}",
+            alpha(i)
+        );
+    }
+    assert_eq!(v["limiting_task"], 3);
+    assert_eq!(
+        v["directions"][0]["activations"].as_array().unwrap().len(),
+        4
+    );
+}
