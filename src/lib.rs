@@ -26,3 +26,4 @@
 pub mod format;
 pub mod metric;
 pub mod object;
+pub mod task;
