@@ -24,6 +24,7 @@
 //! ```
 
 pub mod format;
+pub mod hand;
 pub mod metric;
 pub mod object;
 pub mod task;

@@ -1,0 +1,158 @@
+//! Forward kinematics and point Jacobians, on a per-thread state.
+
+use super::model::{HandModel, JointKind};
+use super::HandError;
+use nalgebra::{Quaternion, Unit, UnitQuaternion, Vector3};
+
+/// Joint values and the world poses they give, for one [`HandModel`]; reused across calls
+/// without allocation.
+#[derive(Debug, Clone)]
+pub struct HandState {
+    /// Joint position values (MuJoCo's qpos).
+    pub qpos: Vec<f64>,
+    /// World position of each body's frame.
+    pub body_pos: Vec<Vector3<f64>>,
+    /// World orientation of each body's frame.
+    pub body_quat: Vec<UnitQuaternion<f64>>,
+    /// World position of each site.
+    pub site_pos: Vec<Vector3<f64>>,
+    /// World orientation of each site.
+    pub site_quat: Vec<UnitQuaternion<f64>>,
+    /// World anchor of each joint.
+    joint_anchor: Vec<Vector3<f64>>,
+    /// World axis of each joint (hinge, slide).
+    joint_axis: Vec<Vector3<f64>>,
+}
+
+impl HandState {
+    /// A state at the model's reference configuration, with its kinematics computed.
+    pub fn new(model: &HandModel) -> Self {
+        let mut s = HandState {
+            qpos: model.reference_qpos(),
+            body_pos: vec![Vector3::zeros(); model.bodies.len()],
+            body_quat: vec![UnitQuaternion::identity(); model.bodies.len()],
+            site_pos: vec![Vector3::zeros(); model.sites.len()],
+            site_quat: vec![UnitQuaternion::identity(); model.sites.len()],
+            joint_anchor: vec![Vector3::zeros(); model.joints.len()],
+            joint_axis: vec![Vector3::zeros(); model.joints.len()],
+        };
+        s.forward(model);
+        s
+    }
+
+    /// Sets a hinge's or slide's value by name.
+    pub fn set_joint(
+        &mut self,
+        model: &HandModel,
+        name: &str,
+        value: f64,
+    ) -> Result<(), HandError> {
+        let j = model
+            .joint(name)
+            .filter(|&j| matches!(model.joints[j].kind, JointKind::Hinge | JointKind::Slide))
+            .ok_or_else(|| HandError::UnknownJoint(name.to_string()))?;
+        self.qpos[model.joints[j].qpos_address] = value;
+        Ok(())
+    }
+
+    /// Computes every body's and site's world pose from `qpos` (MuJoCo's `mj_kinematics`):
+    /// a body's frame is its parent's times its own `(pos, quat)`, then each of its joints in
+    /// order moves it about the joint's world anchor `a = x + R p_j`: a hinge turns it by
+    /// `q − ref` about its axis (`R ← R · rot(axis, q − ref)`, `x ← a − R p_j`), a slide moves
+    /// it by `(q − ref)` along `R · axis`, a ball turns it by its quaternion, a free joint sets
+    /// its world pose.
+    pub fn forward(&mut self, model: &HandModel) {
+        for (b, body) in model.bodies.iter().enumerate() {
+            let (mut x, mut r) = match body.parent {
+                None => (Vector3::zeros(), UnitQuaternion::identity()),
+                Some(p) => (
+                    self.body_pos[p] + self.body_quat[p] * body.pos,
+                    self.body_quat[p] * body.quat,
+                ),
+            };
+            for &j in &body.joints {
+                let joint = &model.joints[j];
+                let q = &self.qpos[joint.qpos_address..joint.qpos_address + joint.kind.nq()];
+                let anchor = x + r * joint.pos;
+                self.joint_anchor[j] = anchor;
+                self.joint_axis[j] = r * joint.axis;
+                match joint.kind {
+                    JointKind::Hinge => {
+                        let axis = Unit::new_unchecked(joint.axis);
+                        r *= UnitQuaternion::from_axis_angle(&axis, q[0] - joint.reference);
+                        x = anchor - r * joint.pos;
+                    }
+                    JointKind::Slide => x += self.joint_axis[j] * (q[0] - joint.reference),
+                    JointKind::Ball => {
+                        r *= UnitQuaternion::from_quaternion(Quaternion::new(
+                            q[0], q[1], q[2], q[3],
+                        ));
+                        x = anchor - r * joint.pos;
+                    }
+                    JointKind::Free => {
+                        x = Vector3::new(q[0], q[1], q[2]);
+                        r = UnitQuaternion::from_quaternion(Quaternion::new(
+                            q[3], q[4], q[5], q[6],
+                        ));
+                        self.joint_anchor[j] = x;
+                    }
+                }
+            }
+            self.body_pos[b] = x;
+            self.body_quat[b] = r;
+        }
+        for (s, site) in model.sites.iter().enumerate() {
+            self.site_pos[s] = self.body_pos[site.body] + self.body_quat[site.body] * site.pos;
+            self.site_quat[s] = self.body_quat[site.body] * site.quat;
+        }
+    }
+
+    /// The translational Jacobian of the world point `p` fixed to `body` (after
+    /// [`HandState::forward`]): `jacobian[k][dof] = ∂p_k/∂q̇_dof`, written into a `3 × nv` slice
+    /// of rows. A hinge contributes `ω × (p − a)` with `ω` its world axis and `a` its anchor, a
+    /// slide its world axis, a ball `e_k × (p − a)` for the body frame's axes `e_k`, a free joint
+    /// the world axes (translation) and its body frame's axes `× (p − x)` (rotation); joints
+    /// not on the body's chain contribute 0.
+    pub fn point_jacobian(
+        &self,
+        model: &HandModel,
+        body: usize,
+        p: &Vector3<f64>,
+        jacobian: &mut [Vec<f64>; 3],
+    ) {
+        for row in jacobian.iter_mut() {
+            row.clear();
+            row.resize(model.nv, 0.0);
+        }
+        let mut b = Some(body);
+        while let Some(id) = b {
+            for &j in &model.bodies[id].joints {
+                let joint = &model.joints[j];
+                let d = joint.dof_address;
+                let lever = p - self.joint_anchor[j];
+                let frame = self.body_quat[id];
+                let mut set = |dof: usize, v: Vector3<f64>| {
+                    for k in 0..3 {
+                        jacobian[k][dof] = v[k];
+                    }
+                };
+                match joint.kind {
+                    JointKind::Hinge => set(d, self.joint_axis[j].cross(&lever)),
+                    JointKind::Slide => set(d, self.joint_axis[j]),
+                    JointKind::Ball => {
+                        for k in 0..3 {
+                            set(d + k, (frame * Vector3::ith(k, 1.0)).cross(&lever));
+                        }
+                    }
+                    JointKind::Free => {
+                        for k in 0..3 {
+                            set(d + k, Vector3::ith(k, 1.0));
+                            set(d + 3 + k, (frame * Vector3::ith(k, 1.0)).cross(&lever));
+                        }
+                    }
+                }
+            }
+            b = model.bodies[id].parent;
+        }
+    }
+}

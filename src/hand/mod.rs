@@ -1,0 +1,53 @@
+//! Hand models: the kinematic tree of bodies and joints, forward kinematics and contact
+//! Jacobians, loaded from MJCF.
+//!
+//! An immutable [`HandModel`] (shared by threads) and a per-thread [`HandState`] holding the
+//! joint values and every body's and site's world pose, after MuJoCo's mjModel/mjData split.
+//! This module covers the kinematics: bodies with their frames, hinge, slide, ball and free
+//! joints, sites. (Geometry, actuation, pads and URDF come with the rest of the hand work.)
+
+mod kinematics;
+mod mjcf;
+mod model;
+
+pub use kinematics::HandState;
+pub use mjcf::load_mjcf;
+pub use model::{Body, HandModel, Joint, JointKind, Site};
+
+use thiserror::Error;
+
+/// Why a hand file could not be loaded.
+#[derive(Debug, Error)]
+pub enum HandError {
+    /// A file could not be read.
+    #[error("{path}: cannot read the file: {cause}")]
+    Io {
+        /// The file.
+        path: String,
+        /// The system's reason.
+        cause: std::io::Error,
+    },
+    /// Malformed XML.
+    #[error("{path}: XML error: {message}")]
+    Xml {
+        /// The file.
+        path: String,
+        /// The parser's message (with line and column).
+        message: String,
+    },
+    /// An element or attribute the model cannot use, named with its file and line.
+    #[error("{path}:{line}: <{element}>: {message}")]
+    Element {
+        /// The file.
+        path: String,
+        /// 1-based line.
+        line: u32,
+        /// The element's tag.
+        element: String,
+        /// What is wrong and what to do.
+        message: String,
+    },
+    /// A joint name that the model does not have.
+    #[error("unknown joint `{0}`")]
+    UnknownJoint(String),
+}

@@ -1,0 +1,184 @@
+//! Forward kinematics against MuJoCo's own (`tests/data/mujoco_fk_reference.json`, written by
+//! `tools/mujoco_fk_reference.py` from MuJoCo 4.0.1) on the shared Menagerie and MyoHand files,
+//! point Jacobians against finite differences, and bad MJCF input.
+
+use nalgebra::{Quaternion, UnitQuaternion, Vector3};
+use std::path::PathBuf;
+use tendongrasp::hand::{load_mjcf, HandState};
+
+fn shared() -> Option<PathBuf> {
+    let dir = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../shared/reference");
+    if dir.is_dir() {
+        Some(dir)
+    } else {
+        eprintln!(
+            "skipped: {} is absent (the reference hand models are not part of the project)",
+            dir.display()
+        );
+        None
+    }
+}
+
+fn vec3(v: &serde_json::Value) -> Vector3<f64> {
+    Vector3::new(
+        v[0].as_f64().unwrap(),
+        v[1].as_f64().unwrap(),
+        v[2].as_f64().unwrap(),
+    )
+}
+
+fn quat(v: &serde_json::Value) -> UnitQuaternion<f64> {
+    let c: Vec<f64> = (0..4).map(|k| v[k].as_f64().unwrap()).collect();
+    UnitQuaternion::from_quaternion(Quaternion::new(c[0], c[1], c[2], c[3]))
+}
+
+#[test]
+fn forward_kinematics_matches_mujoco_on_the_reference_hands() {
+    let Some(dir) = shared() else { return };
+    let reference: serde_json::Value =
+        serde_json::from_str(include_str!("data/mujoco_fk_reference.json")).unwrap();
+    let mut checked = 0;
+    for m in reference["models"].as_array().unwrap() {
+        let file = m["file"].as_str().unwrap();
+        let model = load_mjcf(&dir.join(file)).unwrap_or_else(|e| panic!("{e}"));
+        assert_eq!(model.nq as u64, m["nq"].as_u64().unwrap(), "{file}: nq");
+        assert_eq!(model.nv as u64, m["nv"].as_u64().unwrap(), "{file}: nv");
+        let mut state = HandState::new(&model);
+        for config in m["configs"].as_array().unwrap() {
+            state.qpos = model.reference_qpos();
+            for (name, value) in config["joints"].as_object().unwrap() {
+                state
+                    .set_joint(&model, name, value.as_f64().unwrap())
+                    .unwrap();
+            }
+            state.forward(&model);
+            for (name, pose) in config["bodies"].as_object().unwrap() {
+                let b = model
+                    .body(name)
+                    .unwrap_or_else(|| panic!("{file}: no body {name}"));
+                let dp = (state.body_pos[b] - vec3(&pose["pos"])).norm();
+                let dr = state.body_quat[b].angle_to(&quat(&pose["quat"]));
+                assert!(
+                    dp < 1e-6 && dr < 1e-6,
+                    "{file}: body {name}: {dp:e} m, {dr:e} rad"
+                );
+                checked += 1;
+            }
+            for (name, pose) in config["sites"].as_object().unwrap() {
+                let s = model
+                    .sites
+                    .iter()
+                    .position(|s| s.name.as_deref() == Some(name))
+                    .unwrap();
+                let dp = (state.site_pos[s] - vec3(&pose["pos"])).norm();
+                let dr = state.site_quat[s].angle_to(&quat(&pose["quat"]));
+                assert!(
+                    dp < 1e-6 && dr < 1e-6,
+                    "{file}: site {name}: {dp:e} m, {dr:e} rad"
+                );
+                checked += 1;
+            }
+        }
+    }
+    assert!(checked > 500, "{checked}");
+}
+
+#[test]
+fn point_jacobians_match_finite_differences() {
+    let Some(dir) = shared() else { return };
+    for file in [
+        "mujoco_menagerie/shadow_hand/right_hand.xml",
+        "myo_sim/hand/myohand.xml",
+    ] {
+        let model = load_mjcf(&dir.join(file)).unwrap();
+        let mut state = HandState::new(&model);
+        for (k, j) in model.joints.iter().enumerate() {
+            if let Some([lo, hi]) = j.range {
+                state.qpos[j.qpos_address] = lo + (hi - lo) * (0.3 + 0.05 * (k % 7) as f64);
+            }
+        }
+        state.forward(&model);
+        let base = state.clone();
+        let mut jac = [Vec::new(), Vec::new(), Vec::new()];
+        for body in 1..model.bodies.len() {
+            let offset = base.body_quat[body] * Vector3::new(0.004, -0.002, 0.01);
+            let p = base.body_pos[body] + offset;
+            base.point_jacobian(&model, body, &p, &mut jac);
+            for (dof, joint) in model.joints.iter().enumerate() {
+                let h = 1e-7;
+                let mut moved = base.clone();
+                moved.qpos[joint.qpos_address] += h;
+                moved.forward(&model);
+                let p2 = moved.body_pos[body]
+                    + moved.body_quat[body] * (base.body_quat[body].inverse() * offset);
+                let fd = (p2 - p) / h;
+                for k in 0..3 {
+                    assert!(
+                        (fd[k] - jac[k][dof]).abs() < 1e-6,
+                        "{file}: body {body} dof {dof}: {} vs {}",
+                        fd[k],
+                        jac[k][dof]
+                    );
+                }
+            }
+        }
+    }
+}
+
+#[test]
+fn bad_mjcf_is_a_clear_error() {
+    let dir = std::env::temp_dir().join(format!("tendongrasp-mjcf-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let cases = [
+        (
+            "syntax.xml",
+            "<mujoco><worldbody><body></worldbody></mujoco>",
+            "XML error",
+        ),
+        (
+            "class.xml",
+            "<mujoco><worldbody><body><joint class=\"nope\"/></body></worldbody></mujoco>",
+            "unknown class `nope`",
+        ),
+        (
+            "axis.xml",
+            "<mujoco><worldbody><body><joint axis=\"0 0 0\"/></body></worldbody></mujoco>",
+            "axis must not be zero",
+        ),
+        (
+            "number.xml",
+            "<mujoco><worldbody>\n<body pos=\"0 x 0\"/></worldbody></mujoco>",
+            ":2: <body>",
+        ),
+        (
+            "include.xml",
+            "<mujoco><include file=\"missing.xml\"/></mujoco>",
+            "missing.xml",
+        ),
+        (
+            "frame.xml",
+            "<mujoco><worldbody><frame/></worldbody></mujoco>",
+            "<frame>",
+        ),
+        (
+            "type.xml",
+            "<mujoco><worldbody><body><joint type=\"screw\"/></body></worldbody></mujoco>",
+            "screw",
+        ),
+    ];
+    for (name, text, expected) in cases {
+        let path = dir.join(name);
+        std::fs::write(&path, text).unwrap();
+        let e = load_mjcf(&path).unwrap_err().to_string();
+        assert!(
+            e.contains(expected) && e.contains(name.split('.').next().unwrap()),
+            "{name}: {e}"
+        );
+    }
+    // Degrees by default: a 90° euler turn about z maps x to y.
+    let path = dir.join("degrees.xml");
+    std::fs::write(&path, "<mujoco><worldbody><body name=\"b\" euler=\"0 0 90\"><site name=\"s\" pos=\"1 0 0\"/></body></worldbody></mujoco>").unwrap();
+    let model = load_mjcf(&path).unwrap();
+    let state = HandState::new(&model);
+    assert!((state.site_pos[0] - Vector3::new(0.0, 1.0, 0.0)).norm() < 1e-12);
+}

@@ -1,0 +1,68 @@
+#!/usr/bin/env python3
+"""Writes tests/data/mujoco_fk_reference.json: MuJoCo's own forward kinematics (xpos, xquat of
+every named body, site_xpos/site_xmat of every named site) for the reference hand models at
+seeded random joint values, so that the Rust tests check the MJCF loader and FK against MuJoCo
+without Python.
+
+    pip install mujoco && python3 tools/mujoco_fk_reference.py
+"""
+import json
+import os
+import random
+
+import mujoco
+import numpy as np
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+SHARED = os.path.join(HERE, "..", "..", "shared", "reference")
+MODELS = [
+    "mujoco_menagerie/shadow_hand/right_hand.xml",
+    "mujoco_menagerie/shadow_hand/left_hand.xml",
+    "mujoco_menagerie/wonik_allegro/right_hand.xml",
+    "mujoco_menagerie/wonik_allegro/left_hand.xml",
+    "myo_sim/hand/myohand.xml",
+]
+CONFIGS = 4
+
+
+def main():
+    rng = random.Random(2006)
+    out = {"mujoco": mujoco.__version__, "models": []}
+    for rel in MODELS:
+        m = mujoco.MjModel.from_xml_path(os.path.join(SHARED, rel))
+        d = mujoco.MjData(m)
+        configs = []
+        for _ in range(CONFIGS):
+            d.qpos[:] = m.qpos0
+            joints = {}
+            for j in range(m.njnt):
+                if int(m.jnt_type[j]) not in (int(mujoco.mjtJoint.mjJNT_HINGE), int(mujoco.mjtJoint.mjJNT_SLIDE)):
+                    continue
+                lo, hi = (m.jnt_range[j] if m.jnt_limited[j] else (-1.0, 1.0))
+                v = rng.uniform(lo, hi)
+                d.qpos[m.jnt_qposadr[j]] = v
+                joints[mujoco.mj_id2name(m, mujoco.mjtObj.mjOBJ_JOINT, j)] = v
+            mujoco.mj_kinematics(m, d)
+            bodies = {}
+            for b in range(m.nbody):
+                name = mujoco.mj_id2name(m, mujoco.mjtObj.mjOBJ_BODY, b)
+                if name:
+                    bodies[name] = {"pos": d.xpos[b].tolist(), "quat": d.xquat[b].tolist()}
+            sites = {}
+            # Every site would make MyoHand's file large (328 tendon path sites): every 8th.
+            for s in range(0, m.nsite, 1 if m.nsite <= 40 else 8):
+                name = mujoco.mj_id2name(m, mujoco.mjtObj.mjOBJ_SITE, s)
+                if name:
+                    q = np.zeros(4)
+                    mujoco.mju_mat2Quat(q, d.site_xmat[s])
+                    sites[name] = {"pos": d.site_xpos[s].tolist(), "quat": q.tolist()}
+            configs.append({"joints": joints, "bodies": bodies, "sites": sites})
+        out["models"].append({"file": rel, "nq": int(m.nq), "nv": int(m.nv), "configs": configs})
+    path = os.path.join(HERE, "..", "tests", "data", "mujoco_fk_reference.json")
+    with open(path, "w") as f:
+        json.dump(out, f)
+        f.write("\n")
+
+
+if __name__ == "__main__":
+    main()
