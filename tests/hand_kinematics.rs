@@ -182,3 +182,68 @@ fn bad_mjcf_is_a_clear_error() {
     let state = HandState::new(&model);
     assert!((state.site_pos[0] - Vector3::new(0.0, 1.0, 0.0)).norm() < 1e-12);
 }
+
+#[test]
+fn hand_fk_command_prints_mujocos_poses() {
+    let Some(dir) = shared() else { return };
+    let file = dir.join("mujoco_menagerie/shadow_hand/right_hand.xml");
+    let reference: serde_json::Value =
+        serde_json::from_str(include_str!("data/mujoco_fk_reference.json")).unwrap();
+    let config = &reference["models"][0]["configs"][1];
+    let joints = std::env::temp_dir().join(format!("tendongrasp-fk-{}.json", std::process::id()));
+    std::fs::write(&joints, config["joints"].to_string()).unwrap();
+    let run = |args: &[&str]| {
+        std::process::Command::new(env!("CARGO_BIN_EXE_tendongrasp"))
+            .args(args)
+            .output()
+            .unwrap()
+    };
+    let out = run(&[
+        "hand",
+        "fk",
+        file.to_str().unwrap(),
+        "--joints",
+        joints.to_str().unwrap(),
+        "--json",
+    ]);
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    let bodies = v["bodies"].as_array().unwrap();
+    assert_eq!(bodies.len(), config["bodies"].as_object().unwrap().len());
+    for b in bodies {
+        let want = &config["bodies"][b["name"].as_str().unwrap()];
+        assert!((vec3(&b["position"]) - vec3(&want["pos"])).norm() < 1e-6);
+        assert!(b["quaternion"][0].as_f64().unwrap() >= 0.0);
+        assert!(quat(&b["quaternion"]).angle_to(&quat(&want["quat"])) < 1e-6);
+    }
+    std::fs::write(&joints, r#"{"rh_FFJ9": 0.1}"#).unwrap();
+    let out = run(&[
+        "hand",
+        "fk",
+        file.to_str().unwrap(),
+        "--joints",
+        joints.to_str().unwrap(),
+        "--json",
+    ]);
+    let stderr = String::from_utf8_lossy(&out.stderr);
+    assert!(
+        !out.status.success() && stderr.contains("rh_FFJ9"),
+        "{stderr}"
+    );
+    std::fs::write(&joints, r#"{"rh_FFJ3": 5.0}"#).unwrap();
+    let out = run(&[
+        "hand",
+        "fk",
+        file.to_str().unwrap(),
+        "--joints",
+        joints.to_str().unwrap(),
+        "--json",
+    ]);
+    assert!(
+        out.status.success() && String::from_utf8_lossy(&out.stderr).contains("outside its range")
+    );
+}

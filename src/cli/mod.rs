@@ -1,5 +1,6 @@
 //! Command-line arguments and dispatch.
 
+mod hand;
 mod object;
 mod solve;
 
@@ -17,6 +18,9 @@ pub struct Cli {
 enum Command {
     /// Solve a raw metric problem file: the largest wrench along each task wrench, and Q.
     Solve(solve::SolveArgs),
+    /// Hand models: forward kinematics.
+    #[command(subcommand)]
+    Hand(hand::HandCommand),
     /// Inspect and sample object meshes (OBJ, STL, PLY).
     #[command(subcommand)]
     Object(object::ObjectCommand),
@@ -27,6 +31,7 @@ pub fn run(cli: Cli) -> anyhow::Result<()> {
     match cli.command {
         Command::Solve(args) => solve::run(args),
         Command::Object(command) => object::run(command),
+        Command::Hand(command) => hand::run(command),
     }
 }
 
