@@ -247,3 +247,35 @@ fn hand_fk_command_prints_mujocos_poses() {
         out.status.success() && String::from_utf8_lossy(&out.stderr).contains("outside its range")
     );
 }
+
+#[test]
+fn actuator_moments_and_force_ranges_match_mujoco() {
+    let Some(dir) = shared() else { return };
+    let reference: serde_json::Value =
+        serde_json::from_str(include_str!("data/mujoco_fk_reference.json")).unwrap();
+    for m in reference["models"].as_array().unwrap() {
+        let file = m["file"].as_str().unwrap();
+        let model = load_mjcf(&dir.join(file)).unwrap();
+        let actuators = m["actuators"].as_array().unwrap();
+        assert_eq!(model.actuators.len(), actuators.len(), "{file}");
+        for (a, want) in actuators.iter().enumerate() {
+            let name = want["name"].as_str().unwrap();
+            assert_eq!(model.actuators[a].name.as_deref(), Some(name));
+            match model.actuator_moment(a) {
+                None => assert!(want["spatial"].as_bool().unwrap(), "{file}: {name}"),
+                Some(moment) => {
+                    for (dof, w) in want["moment"].as_array().unwrap().iter().enumerate() {
+                        assert!(
+                            (moment[dof] - w.as_f64().unwrap()).abs() < 1e-12,
+                            "{file}: {name} dof {dof}"
+                        );
+                    }
+                }
+            }
+            let range = want["forcerange"]
+                .as_array()
+                .map(|r| [r[0].as_f64().unwrap(), r[1].as_f64().unwrap()]);
+            assert_eq!(model.actuators[a].force_range, range, "{file}: {name}");
+        }
+    }
+}

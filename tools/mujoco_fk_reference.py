@@ -57,7 +57,22 @@ def main():
                     mujoco.mju_mat2Quat(q, d.site_xmat[s])
                     sites[name] = {"pos": d.site_xpos[s].tolist(), "quat": q.tolist()}
             configs.append({"joints": joints, "bodies": bodies, "sites": sites})
-        out["models"].append({"file": rel, "nq": int(m.nq), "nv": int(m.nv), "configs": configs})
+        # Actuator moments (nu × nv) and force ranges at the last configuration.
+        mujoco.mj_fwdPosition(m, d)
+        moment = np.zeros((m.nu, m.nv))
+        mujoco.mju_sparse2dense(moment, d.actuator_moment, d.moment_rownnz, d.moment_rowadr, d.moment_colind)
+        actuators = []
+        for a in range(m.nu):
+            actuators.append({
+                "name": mujoco.mj_id2name(m, mujoco.mjtObj.mjOBJ_ACTUATOR, a),
+                "moment": moment[a].tolist(),
+                "forcerange": m.actuator_forcerange[a].tolist() if m.actuator_forcelimited[a] else None,
+                "spatial": bool(m.actuator_trntype[a] == mujoco.mjtTrn.mjTRN_TENDON
+                                and m.tendon_num[m.actuator_trnid[a, 0]] > 0
+                                and m.wrap_type[m.tendon_adr[m.actuator_trnid[a, 0]]] != mujoco.mjtWrap.mjWRAP_JOINT),
+            })
+        out["models"].append({"file": rel, "nq": int(m.nq), "nv": int(m.nv), "configs": configs,
+                              "actuators": actuators})
     path = os.path.join(HERE, "..", "tests", "data", "mujoco_fk_reference.json")
     with open(path, "w") as f:
         json.dump(out, f)

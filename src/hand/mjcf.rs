@@ -11,7 +11,9 @@
 //! top-level default class. Visual and physical elements that do not move frames (geoms,
 //! inertials, cameras, lights) are read past.
 
-use super::model::{Body, HandModel, Joint, JointKind, Site};
+use super::model::{
+    Actuator, ActuatorTarget, Body, FixedTendon, HandModel, Joint, JointKind, Site,
+};
 use super::HandError;
 use nalgebra::{Matrix3, Rotation3, Unit, UnitQuaternion, Vector3};
 use std::collections::HashMap;
@@ -175,12 +177,29 @@ pub fn load_mjcf(path: &Path) -> Result<HandModel, HandError> {
             }],
             joints: Vec::new(),
             sites: Vec::new(),
+            tendons: Vec::new(),
+            actuators: Vec::new(),
             nq: 0,
             nv: 0,
         },
     };
     for node in top.iter().filter(|n| n.tag == "worldbody") {
         builder.body_children(node, 0, "main")?;
+    }
+    let mut spatial = Vec::new();
+    for node in top.iter().filter(|n| n.tag == "tendon") {
+        for t in &node.children {
+            match t.tag.as_str() {
+                "fixed" => builder.fixed_tendon(t)?,
+                "spatial" => spatial.extend(t.attribute("name").map(str::to_string)),
+                _ => {}
+            }
+        }
+    }
+    for node in top.iter().filter(|n| n.tag == "actuator") {
+        for a in &node.children {
+            builder.actuator(a, &spatial)?;
+        }
     }
     Ok(builder.model)
 }
@@ -381,6 +400,85 @@ impl Builder {
                 _ => {}
             }
         }
+        Ok(())
+    }
+
+    fn fixed_tendon(&mut self, node: &Node) -> Result<(), HandError> {
+        let mut coefficients = Vec::new();
+        for c in node.children.iter().filter(|c| c.tag == "joint") {
+            let name = c
+                .attribute("joint")
+                .ok_or_else(|| c.error("needs a `joint`"))?;
+            let j = self
+                .model
+                .joint(name)
+                .ok_or_else(|| c.error(format!("unknown joint `{name}`")))?;
+            let coef = match c.attribute("coef") {
+                Some(v) => numbers(c, "coef", v)?
+                    .first()
+                    .copied()
+                    .ok_or_else(|| c.error("coef needs a number"))?,
+                None => 1.0,
+            };
+            coefficients.push((j, coef));
+        }
+        self.model.tendons.push(FixedTendon {
+            name: node.attribute("name").map(str::to_string),
+            coefficients,
+        });
+        Ok(())
+    }
+
+    /// An actuator element (`motor`, `position`, `velocity`, `general`, `muscle`, ...) on a
+    /// joint or tendon, with its class defaults; the force range counts when `forcelimited` is
+    /// true or, by MuJoCo's `autolimits`, when a `forcerange` is given and `forcelimited` is not
+    /// false.
+    fn actuator(&mut self, node: &Node, spatial: &[String]) -> Result<(), HandError> {
+        let r = self.resolve(node, "main")?;
+        let target = match (r.get("joint"), r.get("tendon")) {
+            (Some(j), None) => ActuatorTarget::Joint(
+                self.model
+                    .joint(j)
+                    .filter(|&i| {
+                        matches!(
+                            self.model.joints[i].kind,
+                            JointKind::Hinge | JointKind::Slide
+                        )
+                    })
+                    .ok_or_else(|| {
+                        node.error(format!("`{j}` is not a hinge or slide joint of the model"))
+                    })?,
+            ),
+            (None, Some(t)) => match self
+                .model
+                .tendons
+                .iter()
+                .position(|x| x.name.as_deref() == Some(t))
+            {
+                Some(i) => ActuatorTarget::FixedTendon(i),
+                None if spatial.iter().any(|s| s == t) => ActuatorTarget::SpatialTendon,
+                None => return Err(node.error(format!("unknown tendon `{t}`"))),
+            },
+            _ => return Err(node.error(
+                "needs exactly one of `joint` or `tendon` (other transmissions are not supported)",
+            )),
+        };
+        let gear = match r.get("gear") {
+            Some(v) => numbers(node, "gear", v)?.first().copied().unwrap_or(1.0),
+            None => 1.0,
+        };
+        let range = r.vector::<2>("forcerange")?;
+        let limited = match r.get("forcelimited") {
+            Some("true") => true,
+            Some("false") => false,
+            _ => range.is_some(),
+        };
+        self.model.actuators.push(Actuator {
+            name: node.attribute("name").map(str::to_string),
+            target,
+            gear,
+            force_range: if limited { range } else { None },
+        });
         Ok(())
     }
 

@@ -3,8 +3,9 @@
 //!
 //! An immutable [`HandModel`] (shared by threads) and a per-thread [`HandState`] holding the
 //! joint values and every body's and site's world pose, after MuJoCo's mjModel/mjData split.
-//! This module covers the kinematics: bodies with their frames, hinge, slide, ball and free
-//! joints, sites. (Geometry, actuation, pads and URDF come with the rest of the hand work.)
+//! This module covers the kinematics (bodies with their frames, hinge, slide, ball and free
+//! joints, sites) and the actuators on joints and fixed tendons with their joint-space moment
+//! vectors. (Collision geometry, pads, spatial-tendon moment arms and URDF are not here yet.)
 
 mod kinematics;
 mod mjcf;
@@ -12,7 +13,7 @@ mod model;
 
 pub use kinematics::HandState;
 pub use mjcf::load_mjcf;
-pub use model::{Body, HandModel, Joint, JointKind, Site};
+pub use model::{Actuator, ActuatorTarget, Body, FixedTendon, HandModel, Joint, JointKind, Site};
 
 use thiserror::Error;
 

@@ -86,6 +86,40 @@ pub struct Site {
     pub quat: UnitQuaternion<f64>,
 }
 
+/// What an actuator drives.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum ActuatorTarget {
+    /// A hinge or slide joint.
+    Joint(usize),
+    /// A fixed tendon (a linear coupling of joints).
+    FixedTendon(usize),
+    /// A spatial tendon (routed through sites): its moment arms depend on the pose and are
+    /// not modelled here.
+    SpatialTendon,
+}
+
+/// An actuator: a transmission with a gear and a force range.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Actuator {
+    /// Name.
+    pub name: Option<String>,
+    /// What it drives.
+    pub target: ActuatorTarget,
+    /// Gear ratio (MJCF `gear`, first entry).
+    pub gear: f64,
+    /// Force range `[lower, upper]` (N or N·m at the transmission), if limited.
+    pub force_range: Option<[f64; 2]>,
+}
+
+/// A fixed tendon: length `L = Σ coef_i q_i`, so its moment arm on joint i is `coef_i`.
+#[derive(Debug, Clone, PartialEq)]
+pub struct FixedTendon {
+    /// Name.
+    pub name: Option<String>,
+    /// `(joint, coefficient)` pairs.
+    pub coefficients: Vec<(usize, f64)>,
+}
+
 /// An immutable kinematic model; bodies in tree order (every parent before its children),
 /// body 0 the world.
 #[derive(Debug, Clone, PartialEq)]
@@ -96,6 +130,10 @@ pub struct HandModel {
     pub joints: Vec<Joint>,
     /// Sites.
     pub sites: Vec<Site>,
+    /// Fixed tendons.
+    pub tendons: Vec<FixedTendon>,
+    /// Actuators.
+    pub actuators: Vec<Actuator>,
     /// Number of position values.
     pub nq: usize,
     /// Number of degrees of freedom.
@@ -127,6 +165,24 @@ impl HandModel {
         self.joints
             .iter()
             .position(|j| j.name.as_deref() == Some(name))
+    }
+
+    /// Actuator `a`'s joint-space moment vector (length nv): the gear on its joint's degree of
+    /// freedom, or the gear times the fixed tendon's coefficient on each joint it couples
+    /// (MuJoCo's `actuator_moment`); `None` for a spatial tendon.
+    pub fn actuator_moment(&self, a: usize) -> Option<Vec<f64>> {
+        let actuator = &self.actuators[a];
+        let mut moment = vec![0.0; self.nv];
+        match actuator.target {
+            ActuatorTarget::Joint(j) => moment[self.joints[j].dof_address] = actuator.gear,
+            ActuatorTarget::FixedTendon(t) => {
+                for &(j, coef) in &self.tendons[t].coefficients {
+                    moment[self.joints[j].dof_address] += actuator.gear * coef;
+                }
+            }
+            ActuatorTarget::SpatialTendon => return None,
+        }
+        Some(moment)
     }
 
     /// The body of a name.
