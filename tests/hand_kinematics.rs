@@ -279,3 +279,33 @@ fn actuator_moments_and_force_ranges_match_mujoco() {
         }
     }
 }
+
+#[test]
+fn hand_info_lists_joints_actuators_and_torque_ranges() {
+    let Some(dir) = shared() else { return };
+    let file = dir.join("mujoco_menagerie/shadow_hand/right_hand.xml");
+    let out = std::process::Command::new(env!("CARGO_BIN_EXE_tendongrasp"))
+        .args(["hand", "info", file.to_str().unwrap(), "--json"])
+        .output()
+        .unwrap();
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    assert_eq!(v["dof"], 24);
+    assert_eq!(v["joints"].as_array().unwrap().len(), 24);
+    let j = &v["joints"][0];
+    assert!(j["name"].is_string() && j["type"] == "hinge" && j["range"].is_array());
+    let actuators = v["actuators"].as_array().unwrap();
+    assert_eq!(actuators.len(), 20);
+    // The coupled J1/J2 of each finger is driven through a fixed tendon, ±1 N·m on both.
+    let ff0 = actuators.iter().find(|a| a["name"] == "rh_A_FFJ0").unwrap();
+    assert_eq!(ff0["target"], "fixed tendon rh_FFJ0");
+    assert_eq!(ff0["force_range"], serde_json::json!([-1.0, 1.0]));
+    let torque = v["torque_ranges"].as_array().unwrap();
+    let j1 = torque.iter().find(|t| t["joint"] == "rh_FFJ1").unwrap();
+    assert_eq!(j1["torque_range"], serde_json::json!([-1.0, 1.0]));
+    assert!(v["warnings"].as_array().unwrap().is_empty());
+}

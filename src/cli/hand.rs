@@ -6,12 +6,23 @@ use nalgebra::UnitQuaternion;
 use serde_json::{json, Value};
 use std::collections::BTreeMap;
 use std::path::PathBuf;
-use tendongrasp::hand::{load_mjcf, HandState, JointKind};
+use tendongrasp::hand::{load_mjcf, ActuatorTarget, HandModel, HandState, JointKind};
 
 #[derive(Debug, Subcommand)]
 pub enum HandCommand {
+    /// Joints, actuators, degrees of freedom, joint torque ranges and warnings.
+    Info(InfoArgs),
     /// Forward kinematics: every named body's and site's world pose.
     Fk(FkArgs),
+}
+
+#[derive(Debug, Args)]
+pub struct InfoArgs {
+    /// The hand (MJCF).
+    file: PathBuf,
+    /// Print JSON instead of text.
+    #[arg(long)]
+    json: bool,
 }
 
 #[derive(Debug, Args)]
@@ -29,6 +40,7 @@ pub struct FkArgs {
 
 pub fn run(command: HandCommand) -> anyhow::Result<()> {
     match command {
+        HandCommand::Info(args) => info(args),
         HandCommand::Fk(args) => fk(args),
     }
 }
@@ -134,6 +146,119 @@ fn fk(args: FkArgs) -> anyhow::Result<()> {
                 q.join(" ")
             );
         }
+    }
+    Ok(())
+}
+
+fn kind(k: JointKind) -> &'static str {
+    match k {
+        JointKind::Hinge => "hinge",
+        JointKind::Slide => "slide",
+        JointKind::Ball => "ball",
+        JointKind::Free => "free",
+    }
+}
+
+/// Each joint's torque range from the actuators: `Σ_a moment_a · [lo_a, hi_a]` (interval sums),
+/// over the actuators with force limits.
+fn torque_ranges(model: &HandModel) -> Vec<[f64; 2]> {
+    let mut ranges = vec![[0.0, 0.0]; model.nv];
+    for (a, actuator) in model.actuators.iter().enumerate() {
+        let (Some([lo, hi]), Some(moment)) = (actuator.force_range, model.actuator_moment(a))
+        else {
+            continue;
+        };
+        for (dof, m) in moment.iter().enumerate() {
+            let (x, y) = (m * lo, m * hi);
+            ranges[dof][0] += x.min(y);
+            ranges[dof][1] += x.max(y);
+        }
+    }
+    ranges
+}
+
+fn info(args: InfoArgs) -> anyhow::Result<()> {
+    let model = load_mjcf(&args.file)?;
+    let name = |n: &Option<String>| n.clone().unwrap_or_else(|| "(unnamed)".into());
+    let joints: Vec<Value> = model
+        .joints
+        .iter()
+        .map(|j| json!({ "name": name(&j.name), "type": kind(j.kind), "range": j.range }))
+        .collect();
+    let actuators: Vec<Value> = model
+        .actuators
+        .iter()
+        .map(|a| {
+            let target = match a.target {
+                ActuatorTarget::Joint(j) => format!("joint {}", name(&model.joints[j].name)),
+                ActuatorTarget::FixedTendon(t) => format!("fixed tendon {}", name(&model.tendons[t].name)),
+                ActuatorTarget::SpatialTendon => "spatial tendon".to_string(),
+            };
+            json!({ "name": name(&a.name), "target": target, "gear": a.gear, "force_range": a.force_range })
+        })
+        .collect();
+    let mut warnings = Vec::new();
+    let unlimited: Vec<String> = model
+        .actuators
+        .iter()
+        .filter(|a| a.force_range.is_none())
+        .map(|a| name(&a.name))
+        .collect();
+    if !unlimited.is_empty() {
+        warnings.push(format!(
+            "{} actuators have no force limits ({}...): the metric needs a maximum force per actuator; add forcerange (and forcelimited=\"true\") from the hand's data sheet",
+            unlimited.len(),
+            unlimited.iter().take(3).cloned().collect::<Vec<_>>().join(", ")
+        ));
+    }
+    let spatial = model
+        .actuators
+        .iter()
+        .filter(|a| a.target == ActuatorTarget::SpatialTendon)
+        .count();
+    if spatial > 0 {
+        warnings.push(format!("{spatial} actuators act through spatial tendons, whose pose-dependent moment arms are not modelled yet"));
+    }
+    let torque: Vec<Value> = model
+        .joints
+        .iter()
+        .zip(torque_ranges(&model))
+        .filter(|(j, _)| j.kind.nv() == 1)
+        .map(|(j, r)| json!({ "joint": name(&j.name), "torque_range": r }))
+        .collect();
+    if args.json {
+        let v = json!({ "joints": joints, "actuators": actuators, "dof": model.nv, "torque_ranges": torque, "warnings": warnings });
+        println!("{}", serde_json::to_string_pretty(&v)?);
+        return Ok(());
+    }
+    println!(
+        "{}: {} bodies, {} joints, {} dof, {} actuators, {} fixed tendons",
+        args.file.display(),
+        model.bodies.len() - 1,
+        model.joints.len(),
+        model.nv,
+        model.actuators.len(),
+        model.tendons.len()
+    );
+    for (j, t) in joints.iter().zip(&torque) {
+        println!(
+            "  joint {:<14} {:<6} range {:<32} torque range {}",
+            j["name"].as_str().unwrap_or(""),
+            j["type"].as_str().unwrap_or(""),
+            j["range"].to_string(),
+            t["torque_range"]
+        );
+    }
+    for a in &actuators {
+        println!(
+            "  actuator {:<14} {:<28} force range {}",
+            a["name"].as_str().unwrap_or(""),
+            a["target"].as_str().unwrap_or(""),
+            a["force_range"]
+        );
+    }
+    for w in &warnings {
+        println!("warning: {w}");
     }
     Ok(())
 }

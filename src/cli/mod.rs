@@ -39,6 +39,17 @@ pub fn run(cli: Cli) -> anyhow::Result<()> {
 /// a bug in this program, never the user's fault.
 pub fn install_panic_message() {
     std::panic::set_hook(Box::new(|info| {
+        // Output piped into a program that stopped reading (`| head`): end quietly, as a
+        // process killed by SIGPIPE would (exit status 141).
+        let message = info
+            .payload()
+            .downcast_ref::<String>()
+            .map(String::as_str)
+            .or_else(|| info.payload().downcast_ref::<&str>().copied())
+            .unwrap_or("");
+        if message.contains("Broken pipe") {
+            std::process::exit(141);
+        }
         let location = info
             .location()
             .map(|l| format!(" at {}:{}", l.file(), l.line()))
