@@ -8,17 +8,24 @@ use std::path::PathBuf;
 use tendongrasp::hand::{load_mjcf, HandState};
 
 fn shadow(c: &mut Criterion) {
-    let file = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../shared/reference/mujoco_menagerie/shadow_hand/right_hand.xml");
+    let file = PathBuf::from(env!("CARGO_MANIFEST_DIR"))
+        .join("../shared/reference/mujoco_menagerie/shadow_hand/right_hand.xml");
     if !file.is_file() {
         eprintln!("skipped: {} is absent", file.display());
         return;
     }
     let model = load_mjcf(&file).unwrap();
     let mut state = HandState::new(&model);
-    let tips: Vec<usize> = ["rh_ffdistal", "rh_mfdistal", "rh_rfdistal", "rh_lfdistal", "rh_thdistal"]
-        .iter()
-        .map(|n| model.body(n).unwrap())
-        .collect();
+    let tips: Vec<usize> = [
+        "rh_ffdistal",
+        "rh_mfdistal",
+        "rh_rfdistal",
+        "rh_lfdistal",
+        "rh_thdistal",
+    ]
+    .iter()
+    .map(|n| model.body(n).unwrap())
+    .collect();
     let mut jac = [Vec::new(), Vec::new(), Vec::new()];
     let mut k = 0;
     c.bench_function("hand/shadow/fk_and_5_jacobians", |b| {
@@ -26,7 +33,8 @@ fn shadow(c: &mut Criterion) {
             k += 1;
             for (j, joint) in model.joints.iter().enumerate() {
                 if let Some([lo, hi]) = joint.range {
-                    state.qpos[joint.qpos_address] = lo + (hi - lo) * (((j + k) % 10) as f64 / 10.0);
+                    state.qpos[joint.qpos_address] =
+                        lo + (hi - lo) * (((j + k) % 10) as f64 / 10.0);
                 }
             }
             state.forward(&model);
