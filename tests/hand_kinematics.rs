@@ -309,3 +309,98 @@ fn hand_info_lists_joints_actuators_and_torque_ranges() {
     assert_eq!(j1["torque_range"], serde_json::json!([-1.0, 1.0]));
     assert!(v["warnings"].as_array().unwrap().is_empty());
 }
+
+#[test]
+fn geoms_match_mujoco_in_shape_pose_and_mesh_extent() {
+    use tendongrasp::hand::GeomShape;
+    let Some(dir) = shared() else { return };
+    let reference: serde_json::Value =
+        serde_json::from_str(include_str!("data/mujoco_fk_reference.json")).unwrap();
+    for m in reference["models"].as_array().unwrap() {
+        let file = m["file"].as_str().unwrap();
+        let model = load_mjcf(&dir.join(file)).unwrap_or_else(|e| panic!("{e}"));
+        let config = &m["configs"][0];
+        let mut state = HandState::new(&model);
+        for (name, value) in config["joints"].as_object().unwrap() {
+            state
+                .set_joint(&model, name, value.as_f64().unwrap())
+                .unwrap();
+        }
+        state.forward(&model);
+        let geoms = config["geoms"].as_array().unwrap();
+        assert_eq!(model.geoms.len(), geoms.len(), "{file}");
+        for want in geoms {
+            let body = model.body(want["body"].as_str().unwrap()).unwrap();
+            let rank = want["rank"].as_u64().unwrap() as usize;
+            let g = model
+                .geoms
+                .iter()
+                .filter(|g| g.body == body)
+                .nth(rank)
+                .unwrap();
+            let at = format!("{file}: geom {rank} of {}", want["body"]);
+            assert_eq!(g.collision, want["collision"].as_bool().unwrap(), "{at}");
+            let pos = state.body_pos[body] + state.body_quat[body] * g.pos;
+            let quat_w = state.body_quat[body] * g.quat;
+            let size: Vec<f64> = (0..3).map(|k| want["size"][k].as_f64().unwrap()).collect();
+            let ty = want["type"].as_u64().unwrap();
+            let z = |q: &UnitQuaternion<f64>| q * Vector3::z();
+            let close = |a: f64, b: f64| (a - b).abs() < 1e-9;
+            match &g.shape {
+                GeomShape::Mesh(mesh) => {
+                    assert_eq!(ty, 7, "{at}");
+                    let (lo, hi) = (vec3(&want["aabb"][0]), vec3(&want["aabb"][1]));
+                    let world: Vec<Vector3<f64>> = mesh
+                        .vertices
+                        .iter()
+                        .map(|v| pos + quat_w * v.coords)
+                        .collect();
+                    let min = world
+                        .iter()
+                        .fold(Vector3::repeat(f64::INFINITY), |a, v| a.inf(v));
+                    let max = world
+                        .iter()
+                        .fold(Vector3::repeat(f64::NEG_INFINITY), |a, v| a.sup(v));
+                    assert!(
+                        (min - lo).norm() < 1e-6 && (max - hi).norm() < 1e-6,
+                        "{at}: {min:?} {lo:?}"
+                    );
+                    continue;
+                }
+                GeomShape::Sphere { radius } => assert!(ty == 2 && close(*radius, size[0]), "{at}"),
+                GeomShape::Capsule {
+                    radius,
+                    half_length,
+                } => assert!(
+                    ty == 3 && close(*radius, size[0]) && close(*half_length, size[1]),
+                    "{at}"
+                ),
+                GeomShape::Cylinder {
+                    radius,
+                    half_length,
+                } => assert!(
+                    ty == 5 && close(*radius, size[0]) && close(*half_length, size[1]),
+                    "{at}"
+                ),
+                GeomShape::Ellipsoid { radii } => {
+                    assert!(ty == 4 && (0..3).all(|k| close(radii[k], size[k])), "{at}")
+                }
+                GeomShape::Box { half_extents } => assert!(
+                    ty == 6 && (0..3).all(|k| close(half_extents[k], size[k])),
+                    "{at}"
+                ),
+                GeomShape::Plane { .. } => assert_eq!(ty, 0, "{at}"),
+            }
+            assert!((pos - vec3(&want["pos"])).norm() < 1e-6, "{at}: position");
+            let mujoco = quat(&want["quat"]);
+            match &g.shape {
+                // Symmetric about their axis and mid-plane: only the axis line is fixed.
+                GeomShape::Capsule { .. } | GeomShape::Cylinder { .. } => {
+                    assert!(z(&quat_w).cross(&z(&mujoco)).norm() < 1e-6, "{at}: axis")
+                }
+                GeomShape::Sphere { .. } => {}
+                _ => assert!(quat_w.angle_to(&mujoco) < 1e-6, "{at}: orientation"),
+            }
+        }
+    }
+}

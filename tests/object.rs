@@ -185,7 +185,7 @@ fn bundled_objects_are_watertight_need_no_repair_and_match_their_generator() {
 
 /// A unit-ish cube written in every supported format reads back as the same solid.
 #[test]
-fn obj_stl_and_ply_in_every_encoding_load_the_same_solid() {
+fn obj_stl_ply_and_msh_in_every_encoding_load_the_same_solid() {
     let (cube, report) = repaired(&shapes::cuboid(0.01, 0.02, 0.03));
     let volume = MassProperties::with_mass(&cube, &report, 1.0)
         .unwrap()
@@ -209,6 +209,22 @@ fn obj_stl_and_ply_in_every_encoding_load_the_same_solid() {
     }
     ascii += "endsolid cube\n";
     files.push(("cube_binary.stl", stl));
+    // MuJoCo's MSH: counts (vertices, normals, texture coordinates, faces), then the data.
+    let mut msh = Vec::new();
+    for c in [cube.vertices.len(), 0, 0, cube.triangles.len()] {
+        msh.extend((c as i32).to_le_bytes());
+    }
+    for v in &cube.vertices {
+        for x in [v.x, v.y, v.z] {
+            msh.extend((x as f32).to_le_bytes());
+        }
+    }
+    for t in &cube.triangles {
+        for &i in t {
+            msh.extend((i as i32).to_le_bytes());
+        }
+    }
+    files.push(("cube.msh", msh));
     files.push(("cube_ascii.stl", ascii.into_bytes()));
     for (format, big) in [
         ("ascii", false),

@@ -56,7 +56,26 @@ def main():
                     q = np.zeros(4)
                     mujoco.mju_mat2Quat(q, d.site_xmat[s])
                     sites[name] = {"pos": d.site_xpos[s].tolist(), "quat": q.tolist()}
-            configs.append({"joints": joints, "bodies": bodies, "sites": sites})
+            geoms = []
+            rank = {}
+            for g in range(m.ngeom):
+                b = int(m.geom_bodyid[g])
+                body = mujoco.mj_id2name(m, mujoco.mjtObj.mjOBJ_BODY, b)
+                k = rank.get(b, 0)
+                rank[b] = k + 1
+                q = np.zeros(4)
+                mujoco.mju_mat2Quat(q, d.geom_xmat[g])
+                entry = {"body": body, "rank": k, "type": int(m.geom_type[g]),
+                         "size": m.geom_size[g].tolist(), "pos": d.geom_xpos[g].tolist(), "quat": q.tolist(),
+                         "collision": bool(m.geom_contype[g] or m.geom_conaffinity[g])}
+                if m.geom_type[g] == mujoco.mjtGeom.mjGEOM_MESH:
+                    mid = m.geom_dataid[g]
+                    verts = m.mesh_vert[m.mesh_vertadr[mid]:m.mesh_vertadr[mid] + m.mesh_vertnum[mid]]
+                    world = d.geom_xpos[g] + verts @ d.geom_xmat[g].reshape(3, 3).T
+                    entry["aabb"] = [world.min(axis=0).tolist(), world.max(axis=0).tolist()]
+                geoms.append(entry)
+            configs.append({"joints": joints, "bodies": bodies, "sites": sites,
+                            "geoms": geoms if not configs else []})
         # Actuator moments (nu × nv) and force ranges at the last configuration.
         mujoco.mj_fwdPosition(m, d)
         moment = np.zeros((m.nu, m.nv))

@@ -12,12 +12,13 @@
 //! inertials, cameras, lights) are read past.
 
 use super::model::{
-    Actuator, ActuatorTarget, Body, FixedTendon, HandModel, Joint, JointKind, Site,
+    Actuator, ActuatorTarget, Body, FixedTendon, Geom, GeomShape, HandModel, Joint, JointKind, Site,
 };
 use super::HandError;
 use nalgebra::{Matrix3, Rotation3, Unit, UnitQuaternion, Vector3};
 use std::collections::HashMap;
 use std::path::{Path, PathBuf};
+use std::sync::Arc;
 
 /// Largest accepted MJCF file.
 const MAX_MJCF_BYTES: u64 = 64 * 1024 * 1024;
@@ -120,11 +121,24 @@ type ClassDefaults = HashMap<String, HashMap<String, String>>;
 struct Compiler {
     degrees: bool,
     eulerseq: Vec<char>,
+    /// Mesh files are relative to this folder.
+    meshdir: PathBuf,
+}
+
+/// A mesh asset: its file, per-axis scale, and the mesh once loaded.
+struct MeshAsset {
+    file: PathBuf,
+    scale: [f64; 3],
+    node: Node,
+    loaded: Option<Arc<crate::object::TriangleMesh>>,
 }
 
 struct Builder {
     compiler: Compiler,
     classes: HashMap<String, ClassDefaults>,
+    meshes: HashMap<String, MeshAsset>,
+    /// Geoms by body, flattened into the model at the end.
+    geoms: Vec<Vec<Geom>>,
     model: HandModel,
 }
 
@@ -135,9 +149,11 @@ struct Builder {
 /// frames (`<frame>`, `<replicate>`, `<attach>`).
 pub fn load_mjcf(path: &Path) -> Result<HandModel, HandError> {
     let top = read_xml(path, 0)?;
+    let model_dir = path.parent().unwrap_or(Path::new(".")).to_path_buf();
     let mut compiler = Compiler {
         degrees: true,
         eulerseq: vec!['x', 'y', 'z'],
+        meshdir: model_dir.clone(),
     };
     let mut classes = HashMap::new();
     for node in &top {
@@ -158,6 +174,9 @@ pub fn load_mjcf(path: &Path) -> Result<HandModel, HandError> {
                     }
                     compiler.eulerseq = seq;
                 }
+                if let Some(d) = node.attribute("meshdir") {
+                    compiler.meshdir = model_dir.join(d);
+                }
             }
             "default" => collect_defaults(node, "main", &HashMap::new(), &mut classes)?,
             _ => {}
@@ -167,6 +186,8 @@ pub fn load_mjcf(path: &Path) -> Result<HandModel, HandError> {
     let mut builder = Builder {
         compiler,
         classes,
+        meshes: HashMap::new(),
+        geoms: vec![Vec::new()],
         model: HandModel {
             bodies: vec![Body {
                 name: Some("world".into()),
@@ -177,15 +198,22 @@ pub fn load_mjcf(path: &Path) -> Result<HandModel, HandError> {
             }],
             joints: Vec::new(),
             sites: Vec::new(),
+            geoms: Vec::new(),
             tendons: Vec::new(),
             actuators: Vec::new(),
             nq: 0,
             nv: 0,
         },
     };
+    for node in top.iter().filter(|n| n.tag == "asset") {
+        for mesh in node.children.iter().filter(|c| c.tag == "mesh") {
+            builder.mesh_asset(mesh)?;
+        }
+    }
     for node in top.iter().filter(|n| n.tag == "worldbody") {
         builder.body_children(node, 0, "main")?;
     }
+    builder.model.geoms = builder.geoms.drain(..).flatten().collect();
     let mut spatial = Vec::new();
     for node in top.iter().filter(|n| n.tag == "tendon") {
         for t in &node.children {
@@ -365,6 +393,7 @@ impl Builder {
                     let pos = Vector3::from(r.vector::<3>("pos")?.unwrap_or([0.0; 3]));
                     let quat = self.orientation(&r)?;
                     let id = self.model.bodies.len();
+                    self.geoms.push(Vec::new());
                     self.model.bodies.push(Body {
                         name: child.attribute("name").map(str::to_string),
                         parent: Some(body),
@@ -393,6 +422,10 @@ impl Builder {
                         quat,
                     });
                 }
+                "geom" => {
+                    let geom = self.geom(child, body, childclass)?;
+                    self.geoms[body].push(geom);
+                }
                 "frame" | "replicate" | "attach" => {
                     return Err(child.error("is not supported: write its bodies out explicitly"))
                 }
@@ -401,6 +434,135 @@ impl Builder {
             }
         }
         Ok(())
+    }
+
+    /// A `<mesh>` asset; unnamed ones are named by their file's stem, as MuJoCo does.
+    fn mesh_asset(&mut self, node: &Node) -> Result<(), HandError> {
+        let r = self.resolve(node, "main")?;
+        let file = r.get("file").ok_or_else(|| node.error("needs a `file`"))?;
+        let name = match node.attribute("name") {
+            Some(n) => n.to_string(),
+            None => Path::new(file)
+                .file_stem()
+                .and_then(|s| s.to_str())
+                .unwrap_or(file)
+                .to_string(),
+        };
+        let scale = r.vector::<3>("scale")?.unwrap_or([1.0; 3]);
+        if scale.contains(&0.0) {
+            return Err(node.error("scale must not have a zero entry"));
+        }
+        let file = self.compiler.meshdir.join(file);
+        self.meshes.insert(
+            name,
+            MeshAsset {
+                file,
+                scale,
+                node: node.clone(),
+                loaded: None,
+            },
+        );
+        Ok(())
+    }
+
+    /// The mesh of an asset name, loaded (and scaled; a negative scale mirrors it, and the
+    /// repair turns its winding back outward) on first use.
+    fn mesh(
+        &mut self,
+        node: &Node,
+        name: &str,
+    ) -> Result<Arc<crate::object::TriangleMesh>, HandError> {
+        let asset = self
+            .meshes
+            .get_mut(name)
+            .ok_or_else(|| node.error(format!("unknown mesh `{name}`")))?;
+        if let Some(m) = &asset.loaded {
+            return Ok(m.clone());
+        }
+        let loaded = crate::object::load_mesh(&asset.file, 1.0)
+            .map_err(|e| asset.node.error(e.to_string()))?;
+        let mut mesh = loaded.mesh;
+        for v in &mut mesh.vertices {
+            for k in 0..3 {
+                v[k] *= asset.scale[k];
+            }
+        }
+        let mesh = Arc::new(crate::object::repair(&mesh).0);
+        asset.loaded = Some(mesh.clone());
+        Ok(mesh)
+    }
+
+    /// A geom: `type` (default sphere) and `size`, or `fromto` for capsules, cylinders, boxes
+    /// and ellipsoids (the segment's midpoint and direction give the frame, z along it, and its
+    /// half-length the z size), `pos` and orientation otherwise; `contype`/`conaffinity`
+    /// (default 1) tell collision geoms from visual ones.
+    fn geom(&mut self, node: &Node, body: usize, childclass: &str) -> Result<Geom, HandError> {
+        let r = self.resolve(node, childclass)?;
+        let kind = r.get("type").unwrap_or("sphere").to_string();
+        let size = match r.get("size") {
+            Some(v) => numbers(node, "size", v)?,
+            None => Vec::new(),
+        };
+        let size_at = |k: usize| size.get(k).copied().unwrap_or(0.0);
+        let mut pos = Vector3::from(r.vector::<3>("pos")?.unwrap_or([0.0; 3]));
+        let mut quat = self.orientation(&r)?;
+        let mut half_length = size_at(1);
+        if let Some(f) = r.vector::<6>("fromto")? {
+            let (a, b) = (
+                Vector3::new(f[0], f[1], f[2]),
+                Vector3::new(f[3], f[4], f[5]),
+            );
+            let d = b - a;
+            if d.norm() == 0.0 {
+                return Err(node.error("fromto needs two different points"));
+            }
+            pos = (a + b) / 2.0;
+            quat = UnitQuaternion::rotation_between(&Vector3::z(), &d).unwrap_or_else(|| {
+                UnitQuaternion::from_axis_angle(&Vector3::x_axis(), std::f64::consts::PI)
+            });
+            half_length = d.norm() / 2.0;
+        }
+        let flag = |name: &str| -> Result<f64, HandError> {
+            Ok(match r.get(name) {
+                Some(v) => numbers(node, name, v)?.first().copied().unwrap_or(1.0),
+                None => 1.0,
+            })
+        };
+        let collision = flag("contype")? != 0.0 || flag("conaffinity")? != 0.0;
+        let mesh_name = r.get("mesh").map(str::to_string);
+        let shape = match kind.as_str() {
+            "sphere" => GeomShape::Sphere { radius: size_at(0) },
+            "capsule" => GeomShape::Capsule {
+                radius: size_at(0),
+                half_length,
+            },
+            "cylinder" => GeomShape::Cylinder {
+                radius: size_at(0),
+                half_length,
+            },
+            "ellipsoid" => GeomShape::Ellipsoid {
+                radii: Vector3::new(size_at(0), size_at(1), size_at(2)),
+            },
+            "box" => GeomShape::Box {
+                half_extents: Vector3::new(size_at(0), size_at(1), size_at(2)),
+            },
+            "plane" => GeomShape::Plane {
+                half_extents: [size_at(0), size_at(1)],
+            },
+            "mesh" => {
+                let name = mesh_name.ok_or_else(|| node.error("a mesh geom needs a `mesh`"))?;
+                GeomShape::Mesh(self.mesh(node, &name)?)
+            }
+            other => return Err(node.error(format!("geom type `{other}` is not supported"))),
+        };
+        Ok(Geom {
+            name: node.attribute("name").map(str::to_string),
+            body,
+            shape,
+            pos,
+            quat,
+            collision,
+        })
     }
 
     fn fixed_tendon(&mut self, node: &Node) -> Result<(), HandError> {

@@ -4,8 +4,9 @@
 //! An immutable [`HandModel`] (shared by threads) and a per-thread [`HandState`] holding the
 //! joint values and every body's and site's world pose, after MuJoCo's mjModel/mjData split.
 //! This module covers the kinematics (bodies with their frames, hinge, slide, ball and free
-//! joints, sites) and the actuators on joints and fixed tendons with their joint-space moment
-//! vectors. (Collision geometry, pads, spatial-tendon moment arms and URDF are not here yet.)
+//! joints, sites), the geoms (primitives and meshes, collision or visual) and the actuators on
+//! joints and fixed tendons with their joint-space moment vectors. (Pads, spatial-tendon moment
+//! arms and URDF are not here yet.)
 
 mod kinematics;
 mod mjcf;
@@ -13,7 +14,9 @@ mod model;
 
 pub use kinematics::HandState;
 pub use mjcf::load_mjcf;
-pub use model::{Actuator, ActuatorTarget, Body, FixedTendon, HandModel, Joint, JointKind, Site};
+pub use model::{
+    Actuator, ActuatorTarget, Body, FixedTendon, Geom, GeomShape, HandModel, Joint, JointKind, Site,
+};
 
 use thiserror::Error;
 

@@ -86,6 +86,65 @@ pub struct Site {
     pub quat: UnitQuaternion<f64>,
 }
 
+/// A geom's shape, in its own frame (MuJoCo's conventions: capsules and cylinders along z).
+#[derive(Debug, Clone, PartialEq)]
+pub enum GeomShape {
+    /// A sphere.
+    Sphere {
+        /// Radius (m).
+        radius: f64,
+    },
+    /// A capsule: a segment along z of half-length `half_length`, swept by a sphere.
+    Capsule {
+        /// Radius (m).
+        radius: f64,
+        /// Half the segment's length (m).
+        half_length: f64,
+    },
+    /// A cylinder along z.
+    Cylinder {
+        /// Radius (m).
+        radius: f64,
+        /// Half its height (m).
+        half_length: f64,
+    },
+    /// An ellipsoid with semi-axes along x, y, z.
+    Ellipsoid {
+        /// Semi-axes (m).
+        radii: Vector3<f64>,
+    },
+    /// A box.
+    Box {
+        /// Half extents along x, y, z (m).
+        half_extents: Vector3<f64>,
+    },
+    /// A plane z = 0 (half extents along x and y, 0 for infinite).
+    Plane {
+        /// Half extents (m).
+        half_extents: [f64; 2],
+    },
+    /// A triangle mesh, vertices in the geom's frame (scale applied).
+    Mesh(std::sync::Arc<crate::object::TriangleMesh>),
+}
+
+/// A geom: a shape fixed to a body.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Geom {
+    /// Name.
+    pub name: Option<String>,
+    /// The body.
+    pub body: usize,
+    /// Shape.
+    pub shape: GeomShape,
+    /// Position in the body's frame (m).
+    pub pos: Vector3<f64>,
+    /// Orientation in the body's frame.
+    pub quat: UnitQuaternion<f64>,
+    /// Whether it takes part in collisions (`contype` or `conaffinity` non-zero); geoms that do
+    /// not are visual only.
+    pub collision: bool,
+}
+
 /// What an actuator drives.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum ActuatorTarget {
@@ -130,6 +189,8 @@ pub struct HandModel {
     pub joints: Vec<Joint>,
     /// Sites.
     pub sites: Vec<Site>,
+    /// Geoms, grouped by body in tree order (a body's in document order).
+    pub geoms: Vec<Geom>,
     /// Fixed tendons.
     pub tendons: Vec<FixedTendon>,
     /// Actuators.

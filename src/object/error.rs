@@ -16,7 +16,7 @@ pub enum ObjectError {
         cause: std::io::Error,
     },
     /// The file's extension names no supported format.
-    #[error("{path}: unknown mesh format (use .obj, .stl or .ply)")]
+    #[error("{path}: unknown mesh format (use .obj, .stl, .ply or .msh)")]
     UnknownFormat {
         /// The file.
         path: PathBuf,

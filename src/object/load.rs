@@ -17,7 +17,8 @@ pub struct LoadedMesh {
     pub warnings: Vec<String>,
 }
 
-/// Loads the mesh at `path` (format from the extension: `.obj`, `.stl`, `.ply`) and multiplies
+/// Loads the mesh at `path` (format from the extension: `.obj`, `.stl`, `.ply`, or MuJoCo's
+/// binary `.msh`) and multiplies
 /// every coordinate by `scale` (1 for a file in metres, 0.001 for millimetres).
 ///
 /// Errors name the file and the line or element: unreadable or oversized files, malformed
@@ -52,6 +53,7 @@ pub fn load_mesh(path: &Path, scale: f64) -> Result<LoadedMesh, ObjectError> {
         Some("obj") => obj(&bytes),
         Some("stl") => stl(&bytes),
         Some("ply") => ply(&bytes),
+        Some("msh") => msh(&bytes),
         _ => {
             return Err(ObjectError::UnknownFormat {
                 path: path.to_path_buf(),
@@ -183,6 +185,76 @@ fn locate_obj_failure(bytes: &[u8]) -> Option<Failure> {
         }
     }
     None
+}
+
+/// MuJoCo's binary MSH: four little-endian `i32` counts (vertices, normals, texture
+/// coordinates, faces), then the vertices, normals and texture coordinates as `f32` and the faces
+/// as `i32` triples; the file's size must match.
+fn msh(bytes: &[u8]) -> Result<TriangleMesh, Failure> {
+    let int = |k: usize| {
+        bytes
+            .get(4 * k..4 * k + 4)
+            .map(|b| i32::from_le_bytes([b[0], b[1], b[2], b[3]]))
+    };
+    let counts: Vec<i64> = (0..4)
+        .map(|k| int(k).map(i64::from).unwrap_or(-1))
+        .collect();
+    if counts.iter().any(|&c| c < 0) {
+        return Err((
+            "header".into(),
+            "an MSH file starts with four non-negative counts".into(),
+        ));
+    }
+    let (nv, nn, nt, nf) = (
+        counts[0] as usize,
+        counts[1] as usize,
+        counts[2] as usize,
+        counts[3] as usize,
+    );
+    let expected = 16 + 4 * (3 * nv + 3 * nn + 2 * nt + 3 * nf);
+    if bytes.len() != expected {
+        return Err((
+            "header".into(),
+            format!(
+                "the counts need {expected} bytes, the file has {}",
+                bytes.len()
+            ),
+        ));
+    }
+    let float = |k: usize| {
+        f64::from(f32::from_le_bytes([
+            bytes[k],
+            bytes[k + 1],
+            bytes[k + 2],
+            bytes[k + 3],
+        ]))
+    };
+    let vertices = (0..nv)
+        .map(|i| {
+            let o = 16 + 12 * i;
+            Point3::new(float(o), float(o + 4), float(o + 8))
+        })
+        .collect();
+    let faces = 16 + 4 * (3 * nv + 3 * nn + 2 * nt);
+    let mut triangles = Vec::with_capacity(nf);
+    for t in 0..nf {
+        let mut tri = [0u32; 3];
+        for (k, corner) in tri.iter_mut().enumerate() {
+            let o = faces + 12 * t + 4 * k;
+            let i = i32::from_le_bytes([bytes[o], bytes[o + 1], bytes[o + 2], bytes[o + 3]]);
+            *corner = u32::try_from(i).map_err(|_| {
+                (
+                    format!("triangle {t}"),
+                    format!("negative vertex index {i}"),
+                )
+            })?;
+        }
+        triangles.push(tri);
+    }
+    Ok(TriangleMesh {
+        vertices,
+        triangles,
+    })
 }
 
 /// STL: binary when the size matches the triangle count in the header, ASCII otherwise.
