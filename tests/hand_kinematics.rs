@@ -308,6 +308,10 @@ fn hand_info_lists_joints_actuators_and_torque_ranges() {
     let j1 = torque.iter().find(|t| t["joint"] == "rh_FFJ1").unwrap();
     assert_eq!(j1["torque_range"], serde_json::json!([-1.0, 1.0]));
     assert!(v["warnings"].as_array().unwrap().is_empty());
+    let pads = v["pads"].as_array().unwrap();
+    assert!(pads
+        .iter()
+        .any(|p| p["name"] == "rh_ffdistal_pad" && p["source"] == "derived"));
 }
 
 #[test]
@@ -402,5 +406,121 @@ fn geoms_match_mujoco_in_shape_pose_and_mesh_extent() {
                 _ => assert!(quat_w.angle_to(&mujoco) < 1e-6, "{at}: orientation"),
             }
         }
+    }
+}
+
+#[test]
+fn pads_come_from_sites_a_sidecar_or_the_collision_geometry() {
+    use tendongrasp::hand::{GeomShape, PadSource};
+    let dir = std::env::temp_dir().join(format!("tendongrasp-pads-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    // A one-link finger: a capsule along z, flexing about x.
+    let finger = r#"<mujoco><compiler angle="radian"/><worldbody><body name="link">
+        <joint name="flex" axis="1 0 0"/>
+        <geom type="capsule" size="0.01 0.02" pos="0 0 0.02"/>
+        SITE
+    </body></worldbody></mujoco>"#;
+    // Derived: the capsule's side the link moves to when `flex` turns positively, −y.
+    let path = dir.join("derived.xml");
+    std::fs::write(&path, finger.replace("SITE", "")).unwrap();
+    let model = load_mjcf(&path).unwrap();
+    assert_eq!(model.pads.len(), 1);
+    let pad = &model.pads[0];
+    assert_eq!(
+        (pad.name.as_str(), pad.source),
+        ("link_pad", PadSource::Derived)
+    );
+    assert!((pad.normal - Vector3::new(0.0, -1.0, 0.0)).norm() < 1e-12);
+    assert!((pad.position - Vector3::new(0.0, -0.01, 0.02)).norm() < 1e-12);
+    // A site named *_pad wins, its z axis the normal.
+    let path = dir.join("site.xml");
+    std::fs::write(
+        &path,
+        finger.replace(
+            "SITE",
+            r#"<site name="tip_pad" pos="0 -0.01 0.03" zaxis="0 -1 0"/>"#,
+        ),
+    )
+    .unwrap();
+    let model = load_mjcf(&path).unwrap();
+    assert_eq!(model.pads[0].source, PadSource::Site);
+    assert!((model.pads[0].normal - Vector3::new(0.0, -1.0, 0.0)).norm() < 1e-12);
+    // A sidecar next to the model wins over the derived rule.
+    let path = dir.join("sidecar.xml");
+    std::fs::write(&path, finger.replace("SITE", "")).unwrap();
+    std::fs::write(dir.join("sidecar.pads.json"), r#"{"pads": [{"name": "side_pad", "body": "link", "position": [0.01, 0, 0.02], "normal": [1, 0, 0]}]}"#).unwrap();
+    let model = load_mjcf(&path).unwrap();
+    assert_eq!(
+        (model.pads[0].name.as_str(), model.pads[0].source),
+        ("side_pad", PadSource::Sidecar)
+    );
+    std::fs::write(
+        dir.join("sidecar.pads.json"),
+        r#"{"pads": [{"name": "p", "body": "nope", "position": [0, 0, 0], "normal": [1, 0, 0]}]}"#,
+    )
+    .unwrap();
+    assert!(load_mjcf(&path)
+        .unwrap_err()
+        .to_string()
+        .contains("unknown body `nope`"));
+
+    // On the Shadow hand every derived pad lies on its body's collision surface, and the distal
+    // pads face the palm (−y of the finger frames, the side flexion moves them to; the
+    // fingertip meshes curve, so within 25°).
+    let Some(shared) = shared() else { return };
+    let model = load_mjcf(&shared.join("mujoco_menagerie/shadow_hand/right_hand.xml")).unwrap();
+    // Every link with a flexion or ab/adduction hinge away from its geom: palm, 4 × (proximal,
+    // middle, distal), the little finger's metacarpal, 3 thumb links.
+    assert!(model.pads.len() >= 16, "{}", model.pads.len());
+    for pad in &model.pads {
+        let on_surface = model
+            .geoms
+            .iter()
+            .filter(|g| g.body == pad.body && g.collision)
+            .any(|g| match &g.shape {
+                GeomShape::Capsule {
+                    radius,
+                    half_length,
+                }
+                | GeomShape::Cylinder {
+                    radius,
+                    half_length,
+                } => {
+                    let local = g.quat.inverse() * (pad.position - g.pos);
+                    let axial = local.z.clamp(-half_length, *half_length);
+                    ((local - Vector3::new(0.0, 0.0, axial)).norm() - radius).abs() < 1e-9
+                }
+                GeomShape::Box { half_extents } => {
+                    let local = g.quat.inverse() * (pad.position - g.pos);
+                    (0..3).any(|k| (local[k].abs() - half_extents[k]).abs() < 1e-9)
+                }
+                GeomShape::Sphere { radius } => {
+                    ((pad.position - g.pos).norm() - radius).abs() < 1e-9
+                }
+                GeomShape::Mesh(mesh) => {
+                    // On one of the mesh's triangles (its plane, within the triangle's bounds).
+                    let local = g.quat.inverse() * (pad.position - g.pos);
+                    (0..mesh.triangles.len()).any(|t| {
+                        let [a, b, c] = mesh.corners(t);
+                        let n = mesh.face_normal(t);
+                        let p = nalgebra::Point3::from(local);
+                        let inside = [(a, b), (b, c), (c, a)]
+                            .iter()
+                            .all(|(u, v)| (v - u).cross(&(p - u)).dot(&n) >= -1e-12);
+                        (p - a).dot(&n).abs() < 1e-9 && inside
+                    })
+                }
+                _ => false,
+            });
+        assert!(on_surface, "{} is not on a collision surface", pad.name);
+        assert!((pad.normal.norm() - 1.0).abs() < 1e-12);
+    }
+    for finger in ["ff", "mf", "rf", "lf"] {
+        let pad = model
+            .pads
+            .iter()
+            .find(|p| p.name == format!("rh_{finger}distal_pad"))
+            .unwrap();
+        assert!(pad.normal.y < -0.9, "{}: {:?}", pad.name, pad.normal);
     }
 }

@@ -6,7 +6,7 @@ use nalgebra::UnitQuaternion;
 use serde_json::{json, Value};
 use std::collections::BTreeMap;
 use std::path::PathBuf;
-use tendongrasp::hand::{load_mjcf, ActuatorTarget, HandModel, HandState, JointKind};
+use tendongrasp::hand::{load_mjcf, ActuatorTarget, HandModel, HandState, JointKind, PadSource};
 
 #[derive(Debug, Subcommand)]
 pub enum HandCommand {
@@ -226,8 +226,20 @@ fn info(args: InfoArgs) -> anyhow::Result<()> {
         .filter(|(j, _)| j.kind.nv() == 1)
         .map(|(j, r)| json!({ "joint": name(&j.name), "torque_range": r }))
         .collect();
+    let pads: Vec<Value> = model
+        .pads
+        .iter()
+        .map(|p| {
+            let source = match p.source {
+                PadSource::Site => "site",
+                PadSource::Sidecar => "sidecar",
+                PadSource::Derived => "derived",
+            };
+            json!({ "name": p.name, "body": name(&model.bodies[p.body].name), "position": p.position.as_slice(), "normal": p.normal.as_slice(), "source": source })
+        })
+        .collect();
     if args.json {
-        let v = json!({ "joints": joints, "actuators": actuators, "dof": model.nv, "torque_ranges": torque, "warnings": warnings });
+        let v = json!({ "joints": joints, "actuators": actuators, "dof": model.nv, "pads": pads, "torque_ranges": torque, "warnings": warnings });
         println!("{}", serde_json::to_string_pretty(&v)?);
         return Ok(());
     }
@@ -255,6 +267,14 @@ fn info(args: InfoArgs) -> anyhow::Result<()> {
             a["name"].as_str().unwrap_or(""),
             a["target"].as_str().unwrap_or(""),
             a["force_range"]
+        );
+    }
+    for p in &pads {
+        println!(
+            "  pad {:<24} on {:<16} ({})",
+            p["name"].as_str().unwrap_or(""),
+            p["body"].as_str().unwrap_or(""),
+            p["source"].as_str().unwrap_or("")
         );
     }
     for w in &warnings {

@@ -201,6 +201,7 @@ pub fn load_mjcf(path: &Path) -> Result<HandModel, HandError> {
             geoms: Vec::new(),
             tendons: Vec::new(),
             actuators: Vec::new(),
+            pads: Vec::new(),
             nq: 0,
             nv: 0,
         },
@@ -229,6 +230,7 @@ pub fn load_mjcf(path: &Path) -> Result<HandModel, HandError> {
             builder.actuator(a, &spatial)?;
         }
     }
+    builder.model.pads = super::find_pads(&builder.model, path)?;
     Ok(builder.model)
 }
 

@@ -5,18 +5,20 @@
 //! joint values and every body's and site's world pose, after MuJoCo's mjModel/mjData split.
 //! This module covers the kinematics (bodies with their frames, hinge, slide, ball and free
 //! joints, sites), the geoms (primitives and meshes, collision or visual) and the actuators on
-//! joints and fixed tendons with their joint-space moment vectors. (Pads, spatial-tendon moment
-//! arms and URDF are not here yet.)
+//! joints and fixed tendons with their joint-space moment vectors, and the contact pads.
+//! (Spatial-tendon moment arms and URDF are not here yet.)
 
 mod kinematics;
 mod mjcf;
 mod model;
+mod pads;
 
 pub use kinematics::HandState;
 pub use mjcf::load_mjcf;
 pub use model::{
     Actuator, ActuatorTarget, Body, FixedTendon, Geom, GeomShape, HandModel, Joint, JointKind, Site,
 };
+pub use pads::{find_pads, Pad, PadSource};
 
 use thiserror::Error;
 

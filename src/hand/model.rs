@@ -195,6 +195,8 @@ pub struct HandModel {
     pub tendons: Vec<FixedTendon>,
     /// Actuators.
     pub actuators: Vec<Actuator>,
+    /// Contact pads (see [`crate::hand::find_pads`]).
+    pub pads: Vec<crate::hand::Pad>,
     /// Number of position values.
     pub nq: usize,
     /// Number of degrees of freedom.
