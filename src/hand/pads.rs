@@ -106,9 +106,10 @@ fn read_sidecar(model: &HandModel, path: &Path) -> Result<Vec<Pad>, HandError> {
                 message: format!("pad `{}`: unknown body `{}`", p.name, p.body),
             })?;
             let normal = Vector3::from(p.normal);
-            if !(normal.iter().all(|x| x.is_finite()) && (normal.norm() - 1.0).abs() <= 1e-6)
-                || !p.position.iter().all(|x| x.is_finite())
-            {
+            let valid = normal.iter().all(|x| x.is_finite())
+                && (normal.norm() - 1.0).abs() <= 1e-6
+                && p.position.iter().all(|x| x.is_finite());
+            if !valid {
                 return Err(HandError::Xml {
                     path: name.clone(),
                     message: format!(
