@@ -6,7 +6,7 @@ use nalgebra::UnitQuaternion;
 use serde_json::{json, Value};
 use std::collections::BTreeMap;
 use std::path::PathBuf;
-use tendongrasp::hand::{load_mjcf, ActuatorTarget, HandModel, HandState, JointKind, PadSource};
+use tendongrasp::hand::{load_hand, ActuatorTarget, HandModel, HandState, JointKind, PadSource};
 
 #[derive(Debug, Subcommand)]
 pub enum HandCommand {
@@ -18,7 +18,7 @@ pub enum HandCommand {
 
 #[derive(Debug, Args)]
 pub struct InfoArgs {
-    /// The hand (MJCF).
+    /// The hand (MJCF, or URDF for a .urdf file).
     file: PathBuf,
     /// Print JSON instead of text.
     #[arg(long)]
@@ -27,7 +27,7 @@ pub struct InfoArgs {
 
 #[derive(Debug, Args)]
 pub struct FkArgs {
-    /// The hand (MJCF).
+    /// The hand (MJCF, or URDF for a .urdf file).
     file: PathBuf,
     /// JSON object of joint values by name (MuJoCo qpos values; unnamed joints keep their
     /// reference value).
@@ -52,7 +52,7 @@ fn wxyz(q: &UnitQuaternion<f64>) -> [f64; 4] {
 }
 
 fn fk(args: FkArgs) -> anyhow::Result<()> {
-    let model = load_mjcf(&args.file)?;
+    let model = load_hand(&args.file)?;
     let mut state = HandState::new(&model);
     if let Some(path) = &args.joints {
         let text = std::fs::read_to_string(path)
@@ -178,7 +178,7 @@ fn torque_ranges(model: &HandModel) -> Vec<[f64; 2]> {
 }
 
 fn info(args: InfoArgs) -> anyhow::Result<()> {
-    let model = load_mjcf(&args.file)?;
+    let model = load_hand(&args.file)?;
     let name = |n: &Option<String>| n.clone().unwrap_or_else(|| "(unnamed)".into());
     let joints: Vec<Value> = model
         .joints

@@ -6,12 +6,14 @@
 //! This module covers the kinematics (bodies with their frames, hinge, slide, ball and free
 //! joints, sites), the geoms (primitives and meshes, collision or visual) and the actuators on
 //! joints and fixed tendons with their joint-space moment vectors, and the contact pads.
-//! (Spatial-tendon moment arms and URDF are not here yet.)
+//! Loaded from MJCF ([`load_mjcf`]) or URDF ([`load_urdf`]). (Spatial-tendon moment arms are not
+//! modelled yet.)
 
 mod kinematics;
 mod mjcf;
 mod model;
 mod pads;
+mod urdf;
 
 pub use kinematics::HandState;
 pub use mjcf::load_mjcf;
@@ -19,6 +21,15 @@ pub use model::{
     Actuator, ActuatorTarget, Body, FixedTendon, Geom, GeomShape, HandModel, Joint, JointKind, Site,
 };
 pub use pads::{find_pads, Pad, PadSource};
+pub use urdf::load_urdf;
+
+/// Loads a hand from MJCF or, for a `.urdf` file, URDF.
+pub fn load_hand(path: &std::path::Path) -> Result<HandModel, HandError> {
+    match path.extension().and_then(|e| e.to_str()) {
+        Some(e) if e.eq_ignore_ascii_case("urdf") => load_urdf(path),
+        _ => load_mjcf(path),
+    }
+}
 
 use thiserror::Error;
 
