@@ -192,20 +192,20 @@ fn hand_fk_command_prints_mujocos_poses() {
     let config = &reference["models"][0]["configs"][1];
     let joints = std::env::temp_dir().join(format!("tendongrasp-fk-{}.json", std::process::id()));
     std::fs::write(&joints, config["joints"].to_string()).unwrap();
-    let run = |args: &[&str]| {
+    let fk = || {
         std::process::Command::new(env!("CARGO_BIN_EXE_tendongrasp"))
-            .args(args)
+            .args([
+                "hand",
+                "fk",
+                file.to_str().unwrap(),
+                "--joints",
+                joints.to_str().unwrap(),
+                "--json",
+            ])
             .output()
             .unwrap()
     };
-    let out = run(&[
-        "hand",
-        "fk",
-        file.to_str().unwrap(),
-        "--joints",
-        joints.to_str().unwrap(),
-        "--json",
-    ]);
+    let out = fk();
     assert!(
         out.status.success(),
         "{}",
@@ -221,28 +221,14 @@ fn hand_fk_command_prints_mujocos_poses() {
         assert!(quat(&b["quaternion"]).angle_to(&quat(&want["quat"])) < 1e-6);
     }
     std::fs::write(&joints, r#"{"rh_FFJ9": 0.1}"#).unwrap();
-    let out = run(&[
-        "hand",
-        "fk",
-        file.to_str().unwrap(),
-        "--joints",
-        joints.to_str().unwrap(),
-        "--json",
-    ]);
+    let out = fk();
     let stderr = String::from_utf8_lossy(&out.stderr);
     assert!(
         !out.status.success() && stderr.contains("rh_FFJ9"),
         "{stderr}"
     );
     std::fs::write(&joints, r#"{"rh_FFJ3": 5.0}"#).unwrap();
-    let out = run(&[
-        "hand",
-        "fk",
-        file.to_str().unwrap(),
-        "--joints",
-        joints.to_str().unwrap(),
-        "--json",
-    ]);
+    let out = fk();
     assert!(
         out.status.success() && String::from_utf8_lossy(&out.stderr).contains("outside its range")
     );

@@ -188,23 +188,7 @@ pub fn load_mjcf(path: &Path) -> Result<HandModel, HandError> {
         classes,
         meshes: HashMap::new(),
         geoms: vec![Vec::new()],
-        model: HandModel {
-            bodies: vec![Body {
-                name: Some("world".into()),
-                parent: None,
-                pos: Vector3::zeros(),
-                quat: UnitQuaternion::identity(),
-                joints: Vec::new(),
-            }],
-            joints: Vec::new(),
-            sites: Vec::new(),
-            geoms: Vec::new(),
-            tendons: Vec::new(),
-            actuators: Vec::new(),
-            pads: Vec::new(),
-            nq: 0,
-            nv: 0,
-        },
+        model: HandModel::world_only(),
     };
     for node in top.iter().filter(|n| n.tag == "asset") {
         for mesh in node.children.iter().filter(|c| c.tag == "mesh") {

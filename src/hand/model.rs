@@ -204,6 +204,27 @@ pub struct HandModel {
 }
 
 impl HandModel {
+    /// A model with only the world body (body 0), for loaders to fill.
+    pub fn world_only() -> Self {
+        HandModel {
+            bodies: vec![Body {
+                name: Some("world".into()),
+                parent: None,
+                pos: Vector3::zeros(),
+                quat: UnitQuaternion::identity(),
+                joints: Vec::new(),
+            }],
+            joints: Vec::new(),
+            sites: Vec::new(),
+            geoms: Vec::new(),
+            tendons: Vec::new(),
+            actuators: Vec::new(),
+            pads: Vec::new(),
+            nq: 0,
+            nv: 0,
+        }
+    }
+
     /// The position vector at which every body has its modelled frame: each hinge and slide
     /// at its reference, each ball at the identity, each free joint at its body's frame.
     pub fn reference_qpos(&self) -> Vec<f64> {

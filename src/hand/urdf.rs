@@ -95,23 +95,8 @@ pub fn load_urdf(path: &Path) -> Result<HandModel, HandError> {
             ),
         });
     };
-    let mut model = HandModel {
-        bodies: vec![Body {
-            name: Some("world".into()),
-            parent: None,
-            pos: Vector3::zeros(),
-            quat: UnitQuaternion::identity(),
-            joints: Vec::new(),
-        }],
-        joints: Vec::new(),
-        sites: Vec::new(),
-        geoms: Vec::new(),
-        tendons: Vec::new(),
-        actuators: Vec::new(),
-        pads: Vec::new(),
-        nq: 0,
-        nv: 0,
-    };
+    let mut model = HandModel::world_only();
+
     // Depth-first from the root, so that every parent precedes its children.
     let mut body_of = vec![usize::MAX; robot.links.len()];
     let mut joint_of: HashMap<&str, usize> = HashMap::new();
