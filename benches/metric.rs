@@ -70,9 +70,14 @@ fn backends(size: InstanceSize) -> Vec<(&'static str, Vec<Box<dyn Bench>>)> {
     ]
 }
 
-fn direction_cold(c: &mut Criterion) {
-    let mut group = c.benchmark_group("direction/cold");
-    let task = unit(&random_task(64, SEED));
+/// Benchmarks `run(solver, out)` for every back end and size, cycling over the 8 grasps, each
+/// solver reset (its basis forgotten) first.
+fn per_backend(
+    c: &mut Criterion,
+    group: &str,
+    mut run: impl FnMut(usize, &mut dyn Bench, &mut DirectionSolution) -> f64,
+) {
+    let mut group = c.benchmark_group(group);
     for size in InstanceSize::BENCHMARKS {
         for (name, mut solvers) in backends(size) {
             let mut out = DirectionSolution::default();
@@ -81,10 +86,9 @@ fn direction_cold(c: &mut Criterion) {
                 b.iter(|| {
                     i += 1;
                     let n = solvers.len();
-                    let solver = &mut solvers[i % n];
+                    let solver = solvers[i % n].as_mut();
                     solver.reset();
-                    solver.solve_direction_into(&task[i % task.len()], &mut out);
-                    black_box(out.alpha)
+                    black_box(run(i, solver, &mut out))
                 })
             });
         }
@@ -92,30 +96,24 @@ fn direction_cold(c: &mut Criterion) {
     group.finish();
 }
 
+fn direction_cold(c: &mut Criterion) {
+    let task = unit(&random_task(64, SEED));
+    per_backend(c, "direction/cold", |i, solver, out| {
+        solver.solve_direction_into(&task[i % task.len()], out);
+        out.alpha.unwrap_or(f64::NAN)
+    });
+}
+
 fn quality_solve(c: &mut Criterion) {
-    let mut group = c.benchmark_group("quality12/solve");
     let task = unit(&random_task(TASK_WRENCHES, SEED));
-    for size in InstanceSize::BENCHMARKS {
-        for (name, mut solvers) in backends(size) {
-            let mut out = DirectionSolution::default();
-            let mut i = 0;
-            group.bench_function(BenchmarkId::new(name, label(size)), |b| {
-                b.iter(|| {
-                    i += 1;
-                    let n = solvers.len();
-                    let solver = &mut solvers[i % n];
-                    solver.reset();
-                    let mut q = f64::INFINITY;
-                    for s in &task {
-                        solver.solve_direction_into(s, &mut out);
-                        q = q.min(out.alpha.unwrap_or(f64::INFINITY));
-                    }
-                    black_box(q)
-                })
-            });
+    per_backend(c, "quality12/solve", |_, solver, out| {
+        let mut q = f64::INFINITY;
+        for s in &task {
+            solver.solve_direction_into(s, out);
+            q = q.min(out.alpha.unwrap_or(f64::INFINITY));
         }
-    }
-    group.finish();
+        q
+    });
 }
 
 fn quality_build(c: &mut Criterion) {

@@ -2,7 +2,7 @@
 
 mod common;
 
-use common::{alpha_all as alpha, close, force, quality, solve, solve_all};
+use common::{alpha_all as alpha, close, force, quality, solve, solve_all, support_task};
 use nalgebra::{DMatrix, DVector, Vector3, Vector6};
 use tendongrasp::metric::{
     Actuation, Contact, DirectionStatus, FrictionModel, Problem, PyramidForm, Transmission,
@@ -57,18 +57,6 @@ fn abstract_contact_extreme_forces_are_n_n_and_two_mu_n() {
             );
         }
     }
-}
-
-/// The paper's task (a): support 10 N along +y with 1 N disturbances along ±x, −y, ±z.
-fn support_task() -> Vec<Vector6<f64>> {
-    vec![
-        force(0.0, 10.0, 0.0),
-        force(1.0, 0.0, 0.0),
-        force(-1.0, 0.0, 0.0),
-        force(0.0, -1.0, 0.0),
-        force(0.0, 0.0, 1.0),
-        force(0.0, 0.0, -1.0),
-    ]
 }
 
 #[test]

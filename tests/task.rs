@@ -1,5 +1,8 @@
 //! Task files and presets: the paper's tasks, the presets' geometry, and bad input.
 
+mod common;
+
+use common::{force, support_task};
 use nalgebra::{Vector3, Vector6};
 use std::path::PathBuf;
 use tendongrasp::metric::{
@@ -12,10 +15,6 @@ fn bundled(name: &str) -> Task {
         .join("tasks")
         .join(name);
     Task::read(&path).unwrap_or_else(|e| panic!("{e}"))
-}
-
-fn force(x: f64, y: f64, z: f64) -> Vector6<f64> {
-    Vector6::new(x, y, z, 0.0, 0.0, 0.0)
 }
 
 /// The paper's abstract two-contact bottle grasp (μ 0.8, N 13.94).
@@ -35,14 +34,7 @@ fn same_set(a: &[Vector6<f64>], b: &[Vector6<f64>]) -> bool {
 #[test]
 fn the_papers_tasks_a_and_b_are_bundled_and_named() {
     let a = bundled("support.toml");
-    let expected_a = [
-        force(0.0, 10.0, 0.0),
-        force(1.0, 0.0, 0.0),
-        force(-1.0, 0.0, 0.0),
-        force(0.0, -1.0, 0.0),
-        force(0.0, 0.0, 1.0),
-        force(0.0, 0.0, -1.0),
-    ];
+    let expected_a = support_task();
     assert!(same_set(&a.wrenches, &expected_a), "{:?}", a.wrenches);
     assert_eq!(a.frame, Frame::Object);
     assert_eq!(Task::load("support").unwrap(), a);

@@ -11,6 +11,18 @@ pub fn force(x: f64, y: f64, z: f64) -> Vector6<f64> {
     Vector6::new(x, y, z, 0.0, 0.0, 0.0)
 }
 
+/// The paper's task (a): support 10 N along +y with 1 N disturbances along ±x, −y, ±z.
+pub fn support_task() -> Vec<Vector6<f64>> {
+    vec![
+        force(0.0, 10.0, 0.0),
+        force(1.0, 0.0, 0.0),
+        force(-1.0, 0.0, 0.0),
+        force(0.0, -1.0, 0.0),
+        force(0.0, 0.0, 1.0),
+        force(0.0, 0.0, -1.0),
+    ]
+}
+
 /// Solves one direction (normalised here) with clarabel in the given pyramid form.
 pub fn solve(problem: &Problem, direction: &Vector6<f64>, form: PyramidForm) -> DirectionSolution {
     use tendongrasp::metric::DirectionSolver;
