@@ -234,36 +234,76 @@ fn hand_fk_command_prints_mujocos_poses() {
     );
 }
 
+/// Every actuator's moment vector equals MuJoCo's `actuator_moment`: gears and fixed tendons
+/// exactly, and MyoHand's 39 muscles on spatial tendons (sites, sphere and cylinder wraps) at
+/// each of the four random poses, with the force ranges and muscle forces.
 #[test]
 fn actuator_moments_and_force_ranges_match_mujoco() {
     let Some(dir) = shared() else { return };
     let reference: serde_json::Value =
         serde_json::from_str(include_str!("data/mujoco_fk_reference.json")).unwrap();
+    let mut spatial_checked = 0;
+    let mut worst = 0.0f64;
     for m in reference["models"].as_array().unwrap() {
         let file = m["file"].as_str().unwrap();
         let model = load_mjcf(&dir.join(file)).unwrap();
         let actuators = m["actuators"].as_array().unwrap();
         assert_eq!(model.actuators.len(), actuators.len(), "{file}");
+        let mut state = HandState::new(&model);
+        let mut moment = vec![0.0; model.nv];
+        // The static moments were recorded at the last pose; spatial ones at every pose.
+        let configs = m["configs"].as_array().unwrap();
+        for (c, config) in configs.iter().enumerate() {
+            let rows: Vec<Vec<f64>> = match config.get("actuator_moment") {
+                Some(rows) => serde_json::from_value(rows.clone()).unwrap(),
+                None if c + 1 == configs.len() => actuators
+                    .iter()
+                    .map(|a| serde_json::from_value(a["moment"].clone()).unwrap())
+                    .collect(),
+                None => continue,
+            };
+            state.qpos = model.reference_qpos();
+            for (name, value) in config["joints"].as_object().unwrap() {
+                state
+                    .set_joint(&model, name, value.as_f64().unwrap())
+                    .unwrap();
+            }
+            state.forward(&model);
+            for (a, want) in rows.iter().enumerate() {
+                state.actuator_moment(&model, a, &mut moment);
+                let name = actuators[a]["name"].as_str().unwrap();
+                let tolerance = if actuators[a]["spatial"].as_bool().unwrap() {
+                    spatial_checked += 1;
+                    1e-8
+                } else {
+                    1e-12
+                };
+                for (dof, w) in want.iter().enumerate() {
+                    worst = worst.max((moment[dof] - w).abs());
+                    assert!(
+                        (moment[dof] - w).abs() < tolerance,
+                        "{file}: {name} pose {c} dof {dof}: {} against MuJoCo's {w}",
+                        moment[dof]
+                    );
+                }
+            }
+        }
         for (a, want) in actuators.iter().enumerate() {
             let name = want["name"].as_str().unwrap();
             assert_eq!(model.actuators[a].name.as_deref(), Some(name));
-            match model.actuator_moment(a) {
-                None => assert!(want["spatial"].as_bool().unwrap(), "{file}: {name}"),
-                Some(moment) => {
-                    for (dof, w) in want["moment"].as_array().unwrap().iter().enumerate() {
-                        assert!(
-                            (moment[dof] - w.as_f64().unwrap()).abs() < 1e-12,
-                            "{file}: {name} dof {dof}"
-                        );
-                    }
-                }
-            }
             let range = want["forcerange"]
                 .as_array()
                 .map(|r| [r[0].as_f64().unwrap(), r[1].as_f64().unwrap()]);
             assert_eq!(model.actuators[a].force_range, range, "{file}: {name}");
+            assert_eq!(
+                model.actuators[a].muscle_force,
+                want["muscle_force"].as_f64(),
+                "{file}: {name}"
+            );
         }
     }
+    assert_eq!(spatial_checked, 4 * 39, "MyoHand's muscles at four poses");
+    eprintln!("largest moment difference from MuJoCo: {worst:.2e} m");
 }
 
 #[test]

@@ -72,7 +72,9 @@ fn efforts_become_motors_and_mimic_a_coupling() {
         model.actuators[1].target,
         ActuatorTarget::FixedTendon(_)
     ));
-    assert_eq!(model.actuator_moment(1).unwrap(), vec![0.0, 1.0, 0.8]);
+    let mut moment = vec![0.0; model.nv];
+    HandState::new(&model).actuator_moment(&model, 1, &mut moment);
+    assert_eq!(moment, vec![0.0, 1.0, 0.8]);
     // Pads derived from the collision geometry, one per moving link.
     assert_eq!(model.pads.len(), 3);
 }

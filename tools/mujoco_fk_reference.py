@@ -74,8 +74,17 @@ def main():
                     world = d.geom_xpos[g] + verts @ d.geom_xmat[g].reshape(3, 3).T
                     entry["aabb"] = [world.min(axis=0).tolist(), world.max(axis=0).tolist()]
                 geoms.append(entry)
-            configs.append({"joints": joints, "bodies": bodies, "sites": sites,
-                            "geoms": geoms if not configs else []})
+            config = {"joints": joints, "bodies": bodies, "sites": sites,
+                      "geoms": geoms if not configs else []}
+            if m.ntendon and any(m.wrap_type[m.tendon_adr[t]] != mujoco.mjtWrap.mjWRAP_JOINT
+                                 for t in range(m.ntendon)):
+                # Spatial tendons: their moment arms change with the pose.
+                mujoco.mj_fwdPosition(m, d)
+                moment = np.zeros((m.nu, m.nv))
+                mujoco.mju_sparse2dense(moment, d.actuator_moment, d.moment_rownnz,
+                                        d.moment_rowadr, d.moment_colind)
+                config["actuator_moment"] = moment.tolist()
+            configs.append(config)
         # Actuator moments (nu × nv) and force ranges at the last configuration.
         mujoco.mj_fwdPosition(m, d)
         moment = np.zeros((m.nu, m.nv))
@@ -86,6 +95,8 @@ def main():
                 "name": mujoco.mj_id2name(m, mujoco.mjtObj.mjOBJ_ACTUATOR, a),
                 "moment": moment[a].tolist(),
                 "forcerange": m.actuator_forcerange[a].tolist() if m.actuator_forcelimited[a] else None,
+                "muscle_force": float(m.actuator_gainprm[a, 2])
+                if m.actuator_dyntype[a] == mujoco.mjtDyn.mjDYN_MUSCLE else None,
                 "spatial": bool(m.actuator_trntype[a] == mujoco.mjtTrn.mjTRN_TENDON
                                 and m.tendon_num[m.actuator_trnid[a, 0]] > 0
                                 and m.wrap_type[m.tendon_adr[m.actuator_trnid[a, 0]]] != mujoco.mjtWrap.mjWRAP_JOINT),

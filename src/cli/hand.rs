@@ -159,13 +159,13 @@ fn kind(k: JointKind) -> &'static str {
     }
 }
 
-/// Each joint's torque range from the actuators: `Σ_a moment_a · [lo_a, hi_a]` (interval sums),
-/// over the actuators with force limits.
-fn torque_ranges(model: &HandModel) -> Vec<[f64; 2]> {
+/// Each joint's torque range from the actuators at the reference pose:
+/// `Σ_a moment_a · [lo_a, hi_a]` (interval sums), over the actuators with force limits
+/// ([`tendongrasp::hand::Actuator::force_limits`]).
+fn torque_ranges(model: &HandModel, moments: &[Vec<f64>]) -> Vec<[f64; 2]> {
     let mut ranges = vec![[0.0, 0.0]; model.nv];
-    for (a, actuator) in model.actuators.iter().enumerate() {
-        let (Some([lo, hi]), Some(moment)) = (actuator.force_range, model.actuator_moment(a))
-        else {
+    for (actuator, moment) in model.actuators.iter().zip(moments) {
+        let Some([lo, hi]) = actuator.force_limits() else {
             continue;
         };
         for (dof, m) in moment.iter().enumerate() {
@@ -177,8 +177,67 @@ fn torque_ranges(model: &HandModel) -> Vec<[f64; 2]> {
     ranges
 }
 
+/// The digit a body belongs to: the child of the nearest branching ancestor (a body with
+/// several child bodies) on its chain, named; `None` above the first branch.
+fn digit_of(model: &HandModel, body: usize) -> Option<usize> {
+    let children = |b: usize| model.bodies.iter().filter(|x| x.parent == Some(b)).count();
+    let mut b = body;
+    while let Some(p) = model.bodies[b].parent {
+        if children(p) > 1 {
+            return Some(b);
+        }
+        b = p;
+    }
+    None
+}
+
+/// The digits an actuator acts on (by its moment vector), by name.
+fn actuator_digits(model: &HandModel, moment: &[f64]) -> Vec<String> {
+    let mut digits: Vec<String> = Vec::new();
+    for j in &model.joints {
+        if moment[j.dof_address..j.dof_address + j.kind.nv()]
+            .iter()
+            .all(|m| *m == 0.0)
+        {
+            continue;
+        }
+        let digit = digit_of(model, j.body)
+            .and_then(|b| model.bodies[b].name.clone())
+            .unwrap_or_else(|| "(base chain)".into());
+        if !digits.contains(&digit) {
+            digits.push(digit);
+        }
+    }
+    digits
+}
+
+fn digits_text(v: &Value) -> String {
+    let names: Vec<&str> = v
+        .as_array()
+        .map(|d| d.iter().filter_map(Value::as_str).collect())
+        .unwrap_or_default();
+    names.join("+")
+}
+
 fn info(args: InfoArgs) -> anyhow::Result<()> {
     let model = load_hand(&args.file)?;
+    let state = HandState::new(&model);
+    let moments: Vec<Vec<f64>> = (0..model.actuators.len())
+        .map(|a| {
+            let mut m = vec![0.0; model.nv];
+            state.actuator_moment(&model, a, &mut m);
+            m
+        })
+        .collect();
+    let digits: Vec<Vec<String>> = moments.iter().map(|m| actuator_digits(&model, m)).collect();
+    let mut per_digit: Vec<(String, usize)> = Vec::new();
+    for d in &digits {
+        let key = d.join("+");
+        match per_digit.iter_mut().find(|(k, _)| *k == key) {
+            Some((_, n)) => *n += 1,
+            None => per_digit.push((key, 1)),
+        }
+    }
     let name = |n: &Option<String>| n.clone().unwrap_or_else(|| "(unnamed)".into());
     let joints: Vec<Value> = model
         .joints
@@ -188,20 +247,21 @@ fn info(args: InfoArgs) -> anyhow::Result<()> {
     let actuators: Vec<Value> = model
         .actuators
         .iter()
-        .map(|a| {
+        .enumerate()
+        .map(|(i, a)| {
             let target = match a.target {
                 ActuatorTarget::Joint(j) => format!("joint {}", name(&model.joints[j].name)),
                 ActuatorTarget::FixedTendon(t) => format!("fixed tendon {}", name(&model.tendons[t].name)),
-                ActuatorTarget::SpatialTendon => "spatial tendon".to_string(),
+                ActuatorTarget::SpatialTendon(t) => format!("spatial tendon {}", name(&model.spatial_tendons[t].name)),
             };
-            json!({ "name": name(&a.name), "target": target, "gear": a.gear, "force_range": a.force_range })
+            json!({ "name": name(&a.name), "target": target, "gear": a.gear, "force_range": a.force_range, "force_limits": a.force_limits(), "digits": digits[i] })
         })
         .collect();
     let mut warnings = Vec::new();
     let unlimited: Vec<String> = model
         .actuators
         .iter()
-        .filter(|a| a.force_range.is_none())
+        .filter(|a| a.force_limits().is_none())
         .map(|a| name(&a.name))
         .collect();
     if !unlimited.is_empty() {
@@ -211,18 +271,10 @@ fn info(args: InfoArgs) -> anyhow::Result<()> {
             unlimited.iter().take(3).cloned().collect::<Vec<_>>().join(", ")
         ));
     }
-    let spatial = model
-        .actuators
-        .iter()
-        .filter(|a| a.target == ActuatorTarget::SpatialTendon)
-        .count();
-    if spatial > 0 {
-        warnings.push(format!("{spatial} actuators act through spatial tendons, whose pose-dependent moment arms are not modelled yet"));
-    }
     let torque: Vec<Value> = model
         .joints
         .iter()
-        .zip(torque_ranges(&model))
+        .zip(torque_ranges(&model, &moments))
         .filter(|(j, _)| j.kind.nv() == 1)
         .map(|(j, r)| json!({ "joint": name(&j.name), "torque_range": r }))
         .collect();
@@ -239,7 +291,16 @@ fn info(args: InfoArgs) -> anyhow::Result<()> {
         })
         .collect();
     if args.json {
-        let v = json!({ "joints": joints, "actuators": actuators, "dof": model.nv, "pads": pads, "torque_ranges": torque, "warnings": warnings });
+        let counts: serde_json::Map<String, Value> = per_digit
+            .iter()
+            .map(|(k, n)| (k.clone(), json!(n)))
+            .collect();
+        let notes: serde_json::Map<String, Value> = model
+            .notes
+            .iter()
+            .map(|(k, v)| (k.clone(), json!(v)))
+            .collect();
+        let v = json!({ "joints": joints, "actuators": actuators, "dof": model.nv, "pads": pads, "torque_ranges": torque, "actuators_per_digit": counts, "notes": notes, "warnings": warnings });
         println!("{}", serde_json::to_string_pretty(&v)?);
         return Ok(());
     }
@@ -252,23 +313,39 @@ fn info(args: InfoArgs) -> anyhow::Result<()> {
         model.actuators.len(),
         model.tendons.len()
     );
+    let interval = |v: &Value| match v.as_array() {
+        Some(r) if r.len() == 2 => format!(
+            "[{:.4}, {:.4}]",
+            r[0].as_f64().unwrap_or(f64::NAN),
+            r[1].as_f64().unwrap_or(f64::NAN)
+        ),
+        _ => "none".to_string(),
+    };
     for (j, t) in joints.iter().zip(&torque) {
         println!(
-            "  joint {:<14} {:<6} range {:<32} torque range {}",
+            "  joint {:<16} {:<6} range {:<20} torque range {} N·m",
             j["name"].as_str().unwrap_or(""),
             j["type"].as_str().unwrap_or(""),
-            j["range"].to_string(),
-            t["torque_range"]
+            interval(&j["range"]),
+            interval(&t["torque_range"])
         );
     }
-    for a in &actuators {
+    for (a, actuator) in actuators.iter().zip(&model.actuators) {
+        let source = match (actuator.force_range, actuator.muscle_force) {
+            (Some(_), _) => "forcerange",
+            (None, Some(_)) => "muscle, pulls only",
+            (None, None) => "unlimited",
+        };
         println!(
-            "  actuator {:<14} {:<28} force range {}",
+            "  actuator {:<16} {:<32} force {} ({source}) on {}",
             a["name"].as_str().unwrap_or(""),
             a["target"].as_str().unwrap_or(""),
-            a["force_range"]
+            interval(&a["force_limits"]),
+            digits_text(&a["digits"])
         );
     }
+    let counts: Vec<String> = per_digit.iter().map(|(k, n)| format!("{k} {n}")).collect();
+    println!("  actuators per digit: {}", counts.join(", "));
     for p in &pads {
         println!(
             "  pad {:<24} on {:<16} ({})",
@@ -276,6 +353,9 @@ fn info(args: InfoArgs) -> anyhow::Result<()> {
             p["body"].as_str().unwrap_or(""),
             p["source"].as_str().unwrap_or("")
         );
+    }
+    for (k, v) in &model.notes {
+        println!("note ({k}): {v}");
     }
     for w in &warnings {
         println!("warning: {w}");

@@ -109,10 +109,8 @@ impl HandState {
 
     /// The translational Jacobian of the world point `p` fixed to `body` (after
     /// [`HandState::forward`]): `jacobian[k][dof] = ∂p_k/∂q̇_dof`, written into a `3 × nv` slice
-    /// of rows. A hinge contributes `ω × (p − a)` with `ω` its world axis and `a` its anchor, a
-    /// slide its world axis, a ball `e_k × (p − a)` for the body frame's axes `e_k`, a free joint
-    /// the world axes (translation) and its body frame's axes `× (p − x)` (rotation); joints
-    /// not on the body's chain contribute 0.
+    /// of rows (see [`HandState::for_each_jacobian_column`]); joints not on the body's chain
+    /// contribute 0.
     pub fn point_jacobian(
         &self,
         model: &HandModel,
@@ -124,6 +122,25 @@ impl HandState {
             row.clear();
             row.resize(model.nv, 0.0);
         }
+        self.for_each_jacobian_column(model, body, p, |dof, v| {
+            for k in 0..3 {
+                jacobian[k][dof] = v[k];
+            }
+        });
+    }
+
+    /// Calls `column(dof, ∂p/∂q̇_dof)` for every degree of freedom on the chain from `body` to
+    /// the root, for the world point `p` fixed to `body`. A hinge contributes `ω × (p − a)` with
+    /// `ω` its world axis and `a` its anchor, a slide its world axis, a ball `e_k × (p − a)`
+    /// for the body frame's axes `e_k`, a free joint the world axes (translation) and its body
+    /// frame's axes `× (p − x)` (rotation).
+    pub fn for_each_jacobian_column(
+        &self,
+        model: &HandModel,
+        body: usize,
+        p: &Vector3<f64>,
+        mut column: impl FnMut(usize, Vector3<f64>),
+    ) {
         let mut b = Some(body);
         while let Some(id) = b {
             for &j in &model.bodies[id].joints {
@@ -131,23 +148,18 @@ impl HandState {
                 let d = joint.dof_address;
                 let lever = p - self.joint_anchor[j];
                 let frame = self.body_quat[id];
-                let mut set = |dof: usize, v: Vector3<f64>| {
-                    for k in 0..3 {
-                        jacobian[k][dof] = v[k];
-                    }
-                };
                 match joint.kind {
-                    JointKind::Hinge => set(d, self.joint_axis[j].cross(&lever)),
-                    JointKind::Slide => set(d, self.joint_axis[j]),
+                    JointKind::Hinge => column(d, self.joint_axis[j].cross(&lever)),
+                    JointKind::Slide => column(d, self.joint_axis[j]),
                     JointKind::Ball => {
                         for k in 0..3 {
-                            set(d + k, (frame * Vector3::ith(k, 1.0)).cross(&lever));
+                            column(d + k, (frame * Vector3::ith(k, 1.0)).cross(&lever));
                         }
                     }
                     JointKind::Free => {
                         for k in 0..3 {
-                            set(d + k, Vector3::ith(k, 1.0));
-                            set(d + 3 + k, (frame * Vector3::ith(k, 1.0)).cross(&lever));
+                            column(d + k, Vector3::ith(k, 1.0));
+                            column(d + 3 + k, (frame * Vector3::ith(k, 1.0)).cross(&lever));
                         }
                     }
                 }

@@ -12,7 +12,8 @@
 //! inertials, cameras, lights) are read past.
 
 use super::model::{
-    Actuator, ActuatorTarget, Body, FixedTendon, Geom, GeomShape, HandModel, Joint, JointKind, Site,
+    Actuator, ActuatorTarget, Body, FixedTendon, Geom, GeomShape, HandModel, Joint, JointKind,
+    PathElement, Site, SpatialTendon,
 };
 use super::HandError;
 use nalgebra::{Matrix3, Rotation3, Unit, UnitQuaternion, Vector3};
@@ -199,19 +200,30 @@ pub fn load_mjcf(path: &Path) -> Result<HandModel, HandError> {
         builder.body_children(node, 0, "main")?;
     }
     builder.model.geoms = builder.geoms.drain(..).flatten().collect();
-    let mut spatial = Vec::new();
     for node in top.iter().filter(|n| n.tag == "tendon") {
         for t in &node.children {
             match t.tag.as_str() {
                 "fixed" => builder.fixed_tendon(t)?,
-                "spatial" => spatial.extend(t.attribute("name").map(str::to_string)),
+                "spatial" => builder.spatial_tendon(t)?,
                 _ => {}
             }
         }
     }
     for node in top.iter().filter(|n| n.tag == "actuator") {
         for a in &node.children {
-            builder.actuator(a, &spatial)?;
+            builder.actuator(a)?;
+        }
+    }
+    for node in top.iter().filter(|n| n.tag == "custom") {
+        for t in node.children.iter().filter(|c| c.tag == "text") {
+            let name = t
+                .attribute("name")
+                .ok_or_else(|| t.error("needs a `name`"))?;
+            let data = t.attribute("data").unwrap_or_default();
+            builder
+                .model
+                .notes
+                .push((name.to_string(), data.to_string()));
         }
     }
     builder.model.pads = super::find_pads(&builder.model, path)?;
@@ -577,11 +589,89 @@ impl Builder {
         Ok(())
     }
 
+    /// A `<spatial>` tendon: `<site>`, `<geom geom sidesite>` (a sphere or cylinder between two
+    /// sites) and `<pulley divisor>` elements, starting and ending with a site, as MuJoCo
+    /// requires.
+    fn spatial_tendon(&mut self, node: &Node) -> Result<(), HandError> {
+        let site = |c: &Node, name: &str| {
+            self.model
+                .sites
+                .iter()
+                .position(|s| s.name.as_deref() == Some(name))
+                .ok_or_else(|| c.error(format!("unknown site `{name}`")))
+        };
+        let mut path = Vec::new();
+        for c in &node.children {
+            let element = match c.tag.as_str() {
+                "site" => {
+                    let name = c
+                        .attribute("site")
+                        .ok_or_else(|| c.error("needs a `site`"))?;
+                    PathElement::Site(site(c, name)?)
+                }
+                "geom" => {
+                    let name = c
+                        .attribute("geom")
+                        .ok_or_else(|| c.error("needs a `geom`"))?;
+                    let geom = self
+                        .model
+                        .geoms
+                        .iter()
+                        .position(|g| g.name.as_deref() == Some(name))
+                        .ok_or_else(|| c.error(format!("unknown geom `{name}`")))?;
+                    if !matches!(
+                        self.model.geoms[geom].shape,
+                        GeomShape::Sphere { .. } | GeomShape::Cylinder { .. }
+                    ) {
+                        return Err(c.error(format!(
+                            "geom `{name}` cannot be wrapped: tendons wrap spheres and cylinders only"
+                        )));
+                    }
+                    let side = c.attribute("sidesite").map(|s| site(c, s)).transpose()?;
+                    PathElement::Wrap { geom, side }
+                }
+                "pulley" => {
+                    let divisor = match c.attribute("divisor") {
+                        Some(v) => numbers(c, "divisor", v)?.first().copied().unwrap_or(0.0),
+                        None => 0.0,
+                    };
+                    if divisor <= 0.0 {
+                        return Err(c.error("needs a positive `divisor`"));
+                    }
+                    PathElement::Pulley { divisor }
+                }
+                other => {
+                    return Err(c.error(format!(
+                        "<{other}> is not part of a spatial tendon's path (site, geom, pulley)"
+                    )))
+                }
+            };
+            if !matches!(element, PathElement::Site(_))
+                && !matches!(path.last(), Some(PathElement::Site(_)))
+            {
+                return Err(c.error(
+                    "must follow a site: a tendon path is sites with wraps and pulleys between them",
+                ));
+            }
+            path.push(element);
+        }
+        if !matches!(path.first(), Some(PathElement::Site(_)))
+            || !matches!(path.last(), Some(PathElement::Site(_)))
+        {
+            return Err(node.error("a spatial tendon's path must start and end with a site"));
+        }
+        self.model.spatial_tendons.push(SpatialTendon {
+            name: node.attribute("name").map(str::to_string),
+            path,
+        });
+        Ok(())
+    }
+
     /// An actuator element (`motor`, `position`, `velocity`, `general`, `muscle`, ...) on a
     /// joint or tendon, with its class defaults; the force range counts when `forcelimited` is
     /// true or, by MuJoCo's `autolimits`, when a `forcerange` is given and `forcelimited` is not
     /// false.
-    fn actuator(&mut self, node: &Node, spatial: &[String]) -> Result<(), HandError> {
+    fn actuator(&mut self, node: &Node) -> Result<(), HandError> {
         let r = self.resolve(node, "main")?;
         let target = match (r.get("joint"), r.get("tendon")) {
             (Some(j), None) => ActuatorTarget::Joint(
@@ -597,16 +687,21 @@ impl Builder {
                         node.error(format!("`{j}` is not a hinge or slide joint of the model"))
                     })?,
             ),
-            (None, Some(t)) => match self
-                .model
-                .tendons
-                .iter()
-                .position(|x| x.name.as_deref() == Some(t))
-            {
-                Some(i) => ActuatorTarget::FixedTendon(i),
-                None if spatial.iter().any(|s| s == t) => ActuatorTarget::SpatialTendon,
-                None => return Err(node.error(format!("unknown tendon `{t}`"))),
-            },
+            (None, Some(t)) => {
+                let named = |n: &Option<String>| n.as_deref() == Some(t);
+                if let Some(i) = self.model.tendons.iter().position(|x| named(&x.name)) {
+                    ActuatorTarget::FixedTendon(i)
+                } else if let Some(i) = self
+                    .model
+                    .spatial_tendons
+                    .iter()
+                    .position(|x| named(&x.name))
+                {
+                    ActuatorTarget::SpatialTendon(i)
+                } else {
+                    return Err(node.error(format!("unknown tendon `{t}`")));
+                }
+            }
             _ => return Err(node.error(
                 "needs exactly one of `joint` or `tendon` (other transmissions are not supported)",
             )),
@@ -621,11 +716,19 @@ impl Builder {
             Some("false") => false,
             _ => range.is_some(),
         };
+        let muscle_force = match (node.tag.as_str(), r.get("force")) {
+            ("muscle", Some(v)) => numbers(node, "force", v)?
+                .first()
+                .copied()
+                .filter(|f| *f > 0.0),
+            _ => None,
+        };
         self.model.actuators.push(Actuator {
             name: node.attribute("name").map(str::to_string),
             target,
             gear,
             force_range: if limited { range } else { None },
+            muscle_force,
         });
         Ok(())
     }

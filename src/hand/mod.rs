@@ -6,19 +6,22 @@
 //! This module covers the kinematics (bodies with their frames, hinge, slide, ball and free
 //! joints, sites), the geoms (primitives and meshes, collision or visual) and the actuators on
 //! joints and fixed tendons with their joint-space moment vectors, and the contact pads.
-//! Loaded from MJCF ([`load_mjcf`]) or URDF ([`load_urdf`]). (Spatial-tendon moment arms are not
-//! modelled yet.)
+//! Loaded from MJCF ([`load_mjcf`]) or URDF ([`load_urdf`]). Spatial tendons (sites, sphere and
+//! cylinder wraps, pulleys) take their moment arms at the current pose, as MuJoCo does.
 
+mod actuation;
 mod kinematics;
 mod mjcf;
 mod model;
 mod pads;
 mod urdf;
+pub mod wrap;
 
 pub use kinematics::HandState;
 pub use mjcf::load_mjcf;
 pub use model::{
-    Actuator, ActuatorTarget, Body, FixedTendon, Geom, GeomShape, HandModel, Joint, JointKind, Site,
+    Actuator, ActuatorTarget, Body, FixedTendon, Geom, GeomShape, HandModel, Joint, JointKind,
+    PathElement, Site, SpatialTendon,
 };
 pub use pads::{find_pads, Pad, PadSource};
 pub use urdf::load_urdf;

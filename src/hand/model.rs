@@ -152,9 +152,9 @@ pub enum ActuatorTarget {
     Joint(usize),
     /// A fixed tendon (a linear coupling of joints).
     FixedTendon(usize),
-    /// A spatial tendon (routed through sites): its moment arms depend on the pose and are
-    /// not modelled here.
-    SpatialTendon,
+    /// A spatial tendon (routed through sites and wrapping geoms), whose moment arms depend on
+    /// the pose.
+    SpatialTendon(usize),
 }
 
 /// An actuator: a transmission with a gear and a force range.
@@ -168,6 +168,18 @@ pub struct Actuator {
     pub gear: f64,
     /// Force range `[lower, upper]` (N or N·m at the transmission), if limited.
     pub force_range: Option<[f64; 2]>,
+    /// A `<muscle>`'s peak active force F0 (its `force` attribute, N) when given: MuJoCo's
+    /// muscle force lies in `[−F0, 0]` (it only pulls).
+    pub muscle_force: Option<f64>,
+}
+
+impl Actuator {
+    /// The force interval the metric uses: the force range, else `[−F0, 0]` for a muscle with
+    /// a peak force, else none.
+    pub fn force_limits(&self) -> Option<[f64; 2]> {
+        self.force_range
+            .or_else(|| self.muscle_force.map(|f0| [-f0, 0.0]))
+    }
 }
 
 /// A fixed tendon: length `L = Σ coef_i q_i`, so its moment arm on joint i is `coef_i`.
@@ -177,6 +189,35 @@ pub struct FixedTendon {
     pub name: Option<String>,
     /// `(joint, coefficient)` pairs.
     pub coefficients: Vec<(usize, f64)>,
+}
+
+/// One element of a spatial tendon's path.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum PathElement {
+    /// A site the tendon passes through.
+    Site(usize),
+    /// A sphere or cylinder geom the tendon wraps around (between two sites), on the side of
+    /// the optional side site.
+    Wrap {
+        /// The geom.
+        geom: usize,
+        /// The side site.
+        side: Option<usize>,
+    },
+    /// A pulley: the path's following branch counts `1 / divisor` of its length.
+    Pulley {
+        /// The divisor.
+        divisor: f64,
+    },
+}
+
+/// A spatial tendon: a path through sites, wrapping around geoms.
+#[derive(Debug, Clone, PartialEq)]
+pub struct SpatialTendon {
+    /// Name.
+    pub name: Option<String>,
+    /// The path, in order.
+    pub path: Vec<PathElement>,
 }
 
 /// An immutable kinematic model; bodies in tree order (every parent before its children),
@@ -193,6 +234,8 @@ pub struct HandModel {
     pub geoms: Vec<Geom>,
     /// Fixed tendons.
     pub tendons: Vec<FixedTendon>,
+    /// Spatial tendons.
+    pub spatial_tendons: Vec<SpatialTendon>,
     /// Actuators.
     pub actuators: Vec<Actuator>,
     /// Contact pads (see [`crate::hand::find_pads`]).
@@ -201,6 +244,9 @@ pub struct HandModel {
     pub nq: usize,
     /// Number of degrees of freedom.
     pub nv: usize,
+    /// Notes the file carries for its readers (MJCF `<custom><text name data>`), by name:
+    /// provenance of the numbers, caveats.
+    pub notes: Vec<(String, String)>,
 }
 
 impl HandModel {
@@ -218,10 +264,12 @@ impl HandModel {
             sites: Vec::new(),
             geoms: Vec::new(),
             tendons: Vec::new(),
+            spatial_tendons: Vec::new(),
             actuators: Vec::new(),
             pads: Vec::new(),
             nq: 0,
             nv: 0,
+            notes: Vec::new(),
         }
     }
 
@@ -249,24 +297,6 @@ impl HandModel {
         self.joints
             .iter()
             .position(|j| j.name.as_deref() == Some(name))
-    }
-
-    /// Actuator `a`'s joint-space moment vector (length nv): the gear on its joint's degree of
-    /// freedom, or the gear times the fixed tendon's coefficient on each joint it couples
-    /// (MuJoCo's `actuator_moment`); `None` for a spatial tendon.
-    pub fn actuator_moment(&self, a: usize) -> Option<Vec<f64>> {
-        let actuator = &self.actuators[a];
-        let mut moment = vec![0.0; self.nv];
-        match actuator.target {
-            ActuatorTarget::Joint(j) => moment[self.joints[j].dof_address] = actuator.gear,
-            ActuatorTarget::FixedTendon(t) => {
-                for &(j, coef) in &self.tendons[t].coefficients {
-                    moment[self.joints[j].dof_address] += actuator.gear * coef;
-                }
-            }
-            ActuatorTarget::SpatialTendon => return None,
-        }
-        Some(moment)
     }
 
     /// The body of a name.

@@ -230,6 +230,7 @@ pub fn load_urdf(path: &Path) -> Result<HandModel, HandError> {
             target,
             gear: 1.0,
             force_range: Some([-urdf.limit.effort, urdf.limit.effort]),
+            muscle_force: None,
         });
     }
     model.pads = super::find_pads(&model, path)?;
