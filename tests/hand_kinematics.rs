@@ -19,6 +19,29 @@ fn shared() -> Option<PathBuf> {
     }
 }
 
+/// The MuJoCo reference records with their model files: the project's bundled hands always,
+/// the shared reference models where `../shared` is present.
+fn reference_models() -> Vec<(serde_json::Value, PathBuf)> {
+    let reference: serde_json::Value =
+        serde_json::from_str(include_str!("data/mujoco_fk_reference.json")).unwrap();
+    let shared = shared();
+    let project = PathBuf::from(env!("CARGO_MANIFEST_DIR"));
+    reference["models"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .filter_map(|m| {
+            let file = m["file"].as_str().unwrap();
+            let dir = if m["bundled"].as_bool().unwrap() {
+                project.clone()
+            } else {
+                shared.clone()?
+            };
+            Some((m.clone(), dir.join(file)))
+        })
+        .collect()
+}
+
 fn vec3(v: &serde_json::Value) -> Vector3<f64> {
     Vector3::new(
         v[0].as_f64().unwrap(),
@@ -34,13 +57,10 @@ fn quat(v: &serde_json::Value) -> UnitQuaternion<f64> {
 
 #[test]
 fn forward_kinematics_matches_mujoco_on_the_reference_hands() {
-    let Some(dir) = shared() else { return };
-    let reference: serde_json::Value =
-        serde_json::from_str(include_str!("data/mujoco_fk_reference.json")).unwrap();
     let mut checked = 0;
-    for m in reference["models"].as_array().unwrap() {
+    for (m, path) in reference_models() {
         let file = m["file"].as_str().unwrap();
-        let model = load_mjcf(&dir.join(file)).unwrap_or_else(|e| panic!("{e}"));
+        let model = load_mjcf(&path).unwrap_or_else(|e| panic!("{e}"));
         assert_eq!(model.nq as u64, m["nq"].as_u64().unwrap(), "{file}: nq");
         assert_eq!(model.nv as u64, m["nv"].as_u64().unwrap(), "{file}: nv");
         let mut state = HandState::new(&model);
@@ -239,14 +259,13 @@ fn hand_fk_command_prints_mujocos_poses() {
 /// each of the four random poses, with the force ranges and muscle forces.
 #[test]
 fn actuator_moments_and_force_ranges_match_mujoco() {
-    let Some(dir) = shared() else { return };
-    let reference: serde_json::Value =
-        serde_json::from_str(include_str!("data/mujoco_fk_reference.json")).unwrap();
     let mut spatial_checked = 0;
     let mut worst = 0.0f64;
-    for m in reference["models"].as_array().unwrap() {
+    let models = reference_models();
+    let with_shared = models.iter().any(|(m, _)| !m["bundled"].as_bool().unwrap());
+    for (m, path) in models {
         let file = m["file"].as_str().unwrap();
-        let model = load_mjcf(&dir.join(file)).unwrap();
+        let model = load_mjcf(&path).unwrap();
         let actuators = m["actuators"].as_array().unwrap();
         assert_eq!(model.actuators.len(), actuators.len(), "{file}");
         let mut state = HandState::new(&model);
@@ -302,7 +321,9 @@ fn actuator_moments_and_force_ranges_match_mujoco() {
             );
         }
     }
-    assert_eq!(spatial_checked, 4 * 39, "MyoHand's muscles at four poses");
+    if with_shared {
+        assert_eq!(spatial_checked, 4 * 39, "MyoHand's muscles at four poses");
+    }
     eprintln!("largest moment difference from MuJoCo: {worst:.2e} m");
 }
 
@@ -343,12 +364,9 @@ fn hand_info_lists_joints_actuators_and_torque_ranges() {
 #[test]
 fn geoms_match_mujoco_in_shape_pose_and_mesh_extent() {
     use tendongrasp::hand::GeomShape;
-    let Some(dir) = shared() else { return };
-    let reference: serde_json::Value =
-        serde_json::from_str(include_str!("data/mujoco_fk_reference.json")).unwrap();
-    for m in reference["models"].as_array().unwrap() {
+    for (m, path) in reference_models() {
         let file = m["file"].as_str().unwrap();
-        let model = load_mjcf(&dir.join(file)).unwrap_or_else(|e| panic!("{e}"));
+        let model = load_mjcf(&path).unwrap_or_else(|e| panic!("{e}"));
         let config = &m["configs"][0];
         let mut state = HandState::new(&model);
         for (name, value) in config["joints"].as_object().unwrap() {

@@ -22,14 +22,17 @@ MODELS = [
     "mujoco_menagerie/wonik_allegro/left_hand.xml",
     "myo_sim/hand/myohand.xml",
 ]
+# The project's own hands, relative to the project's folder.
+BUNDLED = ["hands/shadow_hand.xml", "hands/human_hand.xml"]
 CONFIGS = 4
 
 
 def main():
     rng = random.Random(2006)
     out = {"mujoco": mujoco.__version__, "models": []}
-    for rel in MODELS:
-        m = mujoco.MjModel.from_xml_path(os.path.join(SHARED, rel))
+    for rel, path in [(r, os.path.join(SHARED, r)) for r in MODELS] + \
+            [(r, os.path.join(HERE, "..", r)) for r in BUNDLED]:
+        m = mujoco.MjModel.from_xml_path(path)
         d = mujoco.MjData(m)
         configs = []
         for _ in range(CONFIGS):
@@ -101,7 +104,7 @@ def main():
                                 and m.tendon_num[m.actuator_trnid[a, 0]] > 0
                                 and m.wrap_type[m.tendon_adr[m.actuator_trnid[a, 0]]] != mujoco.mjtWrap.mjWRAP_JOINT),
             })
-        out["models"].append({"file": rel, "nq": int(m.nq), "nv": int(m.nv), "configs": configs,
+        out["models"].append({"file": rel, "bundled": rel in BUNDLED, "nq": int(m.nq), "nv": int(m.nv), "configs": configs,
                               "actuators": actuators})
     path = os.path.join(HERE, "..", "tests", "data", "mujoco_fk_reference.json")
     with open(path, "w") as f:

@@ -291,6 +291,11 @@ fn info(args: InfoArgs) -> anyhow::Result<()> {
         })
         .collect();
     if args.json {
+        let inequalities: Vec<[String; 2]> = model
+            .joint_inequalities
+            .iter()
+            .map(|&(a, b)| [name(&model.joints[a].name), name(&model.joints[b].name)])
+            .collect();
         let counts: serde_json::Map<String, Value> = per_digit
             .iter()
             .map(|(k, n)| (k.clone(), json!(n)))
@@ -300,7 +305,7 @@ fn info(args: InfoArgs) -> anyhow::Result<()> {
             .iter()
             .map(|(k, v)| (k.clone(), json!(v)))
             .collect();
-        let v = json!({ "joints": joints, "actuators": actuators, "dof": model.nv, "pads": pads, "torque_ranges": torque, "actuators_per_digit": counts, "notes": notes, "warnings": warnings });
+        let v = json!({ "joints": joints, "actuators": actuators, "dof": model.nv, "pads": pads, "torque_ranges": torque, "actuators_per_digit": counts, "notes": notes, "joint_inequalities": inequalities, "warnings": warnings });
         println!("{}", serde_json::to_string_pretty(&v)?);
         return Ok(());
     }
@@ -323,7 +328,7 @@ fn info(args: InfoArgs) -> anyhow::Result<()> {
     };
     for (j, t) in joints.iter().zip(&torque) {
         println!(
-            "  joint {:<16} {:<6} range {:<20} torque range {} N·m",
+            "  joint {:<20} {:<6} range {:<20} torque range {} N·m",
             j["name"].as_str().unwrap_or(""),
             j["type"].as_str().unwrap_or(""),
             interval(&j["range"]),
@@ -352,6 +357,13 @@ fn info(args: InfoArgs) -> anyhow::Result<()> {
             p["name"].as_str().unwrap_or(""),
             p["body"].as_str().unwrap_or(""),
             p["source"].as_str().unwrap_or("")
+        );
+    }
+    for &(a, b) in &model.joint_inequalities {
+        println!(
+            "  keeps {} <= {}",
+            name(&model.joints[a].name),
+            name(&model.joints[b].name)
         );
     }
     for (k, v) in &model.notes {

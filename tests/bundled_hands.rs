@@ -1,0 +1,272 @@
+//! The bundled hands (`hands/`) against the fact sheet they were written from and, where
+//! `../shared` is present, against the Menagerie model of the same Shadow hand. (MuJoCo's own
+//! kinematics of both files are checked in `hand_kinematics.rs`.)
+
+use nalgebra::{UnitQuaternion, Vector3};
+use std::path::PathBuf;
+use tendongrasp::hand::{load_mjcf, GeomShape, HandModel, HandState};
+
+fn bundled(name: &str) -> PathBuf {
+    PathBuf::from(env!("CARGO_MANIFEST_DIR"))
+        .join("hands")
+        .join(name)
+}
+
+fn site(model: &HandModel, name: &str) -> usize {
+    model
+        .sites
+        .iter()
+        .position(|s| s.name.as_deref() == Some(name))
+        .unwrap_or_else(|| panic!("no site {name}"))
+}
+
+/// A pose relative to a frame: `(R_fᵀ (x − x_f), q_f⁻¹ q)`.
+fn relative(
+    state: &HandState,
+    frame: usize,
+    pos: Vector3<f64>,
+    quat: UnitQuaternion<f64>,
+) -> (Vector3<f64>, UnitQuaternion<f64>) {
+    let inv = state.body_quat[frame].inverse();
+    (inv * (pos - state.body_pos[frame]), inv * quat)
+}
+
+#[test]
+fn shadow_fingertips_at_zero_are_the_fact_sheet_values() {
+    // hand-data.md §1.3: fingertips at q = 0 in the palm frame (mm).
+    let want = [
+        ("rh_fftip", [33.0, 0.0, 191.0]),
+        ("rh_mftip", [11.0, 0.0, 195.0]),
+        ("rh_rftip", [-11.0, 0.0, 191.0]),
+        ("rh_lftip", [-33.0, 0.0, 182.5]),
+        ("rh_thtip", [102.94, -8.58, 97.94]),
+    ];
+    let model = load_mjcf(&bundled("shadow_hand.xml")).unwrap();
+    assert_eq!((model.nq, model.joints.len()), (24, 24));
+    let state = HandState::new(&model);
+    let palm = model.body("rh_palm").unwrap();
+    for (name, mm) in want {
+        let s = site(&model, name);
+        let (p, _) = relative(&state, palm, state.site_pos[s], state.site_quat[s]);
+        let want = Vector3::from(mm) / 1000.0;
+        assert!((p - want).norm() < 1e-5, "{name}: {p:?} against {want:?}");
+    }
+}
+
+#[test]
+fn shadow_kinematics_equal_the_menagerie_model_in_the_palm_frame() {
+    let menagerie = PathBuf::from(env!("CARGO_MANIFEST_DIR"))
+        .join("../shared/reference/mujoco_menagerie/shadow_hand/right_hand.xml");
+    if !menagerie.is_file() {
+        eprintln!("skipped: {} is absent", menagerie.display());
+        return;
+    }
+    let ours = load_mjcf(&bundled("shadow_hand.xml")).unwrap();
+    let theirs = load_mjcf(&menagerie).unwrap();
+    let (mut a, mut b) = (HandState::new(&ours), HandState::new(&theirs));
+    for trial in 0..5 {
+        for (k, joint) in ours.joints.iter().enumerate() {
+            let name = joint.name.as_deref().unwrap();
+            let [lo, hi] = joint.range.unwrap();
+            let value = lo + (hi - lo) * (((k * 7 + trial * 13) % 11) as f64 / 10.0);
+            a.set_joint(&ours, name, value).unwrap();
+            b.set_joint(&theirs, name, value).unwrap();
+        }
+        a.forward(&ours);
+        b.forward(&theirs);
+        let (pa, pb) = (
+            ours.body("rh_palm").unwrap(),
+            theirs.body("rh_palm").unwrap(),
+        );
+        let mut compared = 0;
+        for (i, body) in ours.bodies.iter().enumerate() {
+            let name = body.name.as_deref().unwrap();
+            let Some(j) = theirs.body(name) else { continue };
+            if ["world", "rh_forearm", "rh_wrist"].contains(&name) {
+                continue;
+            }
+            let (x, q) = relative(&a, pa, a.body_pos[i], a.body_quat[i]);
+            let (y, r) = relative(&b, pb, b.body_pos[j], b.body_quat[j]);
+            assert!(
+                (x - y).norm() < 1e-9 && q.angle_to(&r) < 1e-9,
+                "{name}: {x:?} {y:?}"
+            );
+            compared += 1;
+        }
+        assert_eq!(
+            compared, 23,
+            "palm, 4 × 4 finger bodies, LF metacarpal, 5 thumb bodies"
+        );
+    }
+}
+
+/// Each joint's torque range, from `hand info --json`.
+fn torque_ranges(file: &str) -> serde_json::Value {
+    let out = std::process::Command::new(env!("CARGO_BIN_EXE_tendongrasp"))
+        .args(["hand", "info", bundled(file).to_str().unwrap(), "--json"])
+        .output()
+        .unwrap();
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    serde_json::from_slice(&out.stdout).unwrap()
+}
+
+#[test]
+fn shadow_actuation_is_antagonistic_pairs_at_the_urdf_efforts() {
+    let info = torque_ranges("shadow_hand.xml");
+    let actuators = info["actuators"].as_array().unwrap();
+    // 20 driven degrees of freedom (the J1/J2 pair of each finger is one), two tendons each.
+    assert_eq!(actuators.len(), 40);
+    // hand-data.md §1.2: URDF effort limits.
+    let efforts = [
+        ("rh_WRJ2", 10.0),
+        ("rh_WRJ1", 30.0),
+        ("rh_FFJ4", 2.0),
+        ("rh_FFJ3", 2.0),
+        ("rh_FFJ2", 2.0),
+        ("rh_FFJ1", 2.0),
+        ("rh_LFJ5", 2.0),
+        ("rh_THJ5", 5.0),
+        ("rh_THJ4", 3.0),
+        ("rh_THJ3", 2.0),
+        ("rh_THJ2", 2.0),
+        ("rh_THJ1", 1.0),
+    ];
+    for (joint, tau) in efforts {
+        let range = info["torque_ranges"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .find(|r| r["joint"] == joint)
+            .unwrap();
+        assert_eq!(
+            range["torque_range"],
+            serde_json::json!([-tau, tau]),
+            "{joint}"
+        );
+    }
+    assert_eq!(
+        info["joint_inequalities"],
+        serde_json::json!([
+            ["rh_FFJ1", "rh_FFJ2"],
+            ["rh_MFJ1", "rh_MFJ2"],
+            ["rh_RFJ1", "rh_RFJ2"],
+            ["rh_LFJ1", "rh_LFJ2"]
+        ])
+    );
+}
+
+#[test]
+fn human_hand_has_the_papers_tendon_counts_and_marks_the_middle_finger() {
+    let info = torque_ranges("human_hand.xml");
+    // Fu & Pollard: thumb 8 tendons, index 7, middle 6; ring and little have none.
+    assert_eq!(
+        info["actuators_per_digit"],
+        serde_json::json!({"thumb_metacarpal": 8, "index_proximal": 7, "middle_proximal": 6})
+    );
+    assert_eq!(info["dof"], 21, "4 fingers × 4 + thumb 5");
+    let note = info["notes"]["model_derived"].as_str().unwrap();
+    assert!(
+        note.contains("middle finger") && note.contains("[M]"),
+        "{note}"
+    );
+    for a in info["actuators"].as_array().unwrap() {
+        let [lo, hi] = [0, 1].map(|k| a["force_limits"][k].as_f64().unwrap());
+        assert!(lo < 0.0 && hi == 0.0, "muscles only pull: {a}");
+    }
+}
+
+#[test]
+fn human_index_tendons_are_the_1998_moment_arms() {
+    // hand-data.md §2.1 (mm; ab/adduction with adduction +, the file's joint has radial +).
+    let model = load_mjcf(&bundled("human_hand.xml")).unwrap();
+    let state = HandState::new(&model);
+    let joints = [
+        "index_mcp_abduction",
+        "index_mcp_flexion",
+        "index_pip_flexion",
+        "index_dip_flexion",
+    ]
+    .map(|j| model.joints[model.joint(j).unwrap()].dof_address);
+    let table = [
+        ("index_FDP", [-2.90, 12.00, 6.50, 3.64]),
+        ("index_FDS", [-1.45, 13.20, 5.85, 0.0]),
+        ("index_FDI", [6.77, 2.00, 0.0, 0.0]),
+        ("index_EDC", [1.19, -7.77, -1.375, -0.75]),
+    ];
+    let mut moment = vec![0.0; model.nv];
+    for (name, arms) in table {
+        let a = model
+            .actuators
+            .iter()
+            .position(|x| x.name.as_deref() == Some(name))
+            .unwrap();
+        state.actuator_moment(&model, a, &mut moment);
+        // A pulling muscle (force −T) gives τ = moment · (−T) = r T.
+        for (dof, r) in joints.iter().zip(arms) {
+            assert!(
+                (-moment[*dof] * 1000.0 - r).abs() < 1e-9,
+                "{name}: {moment:?}"
+            );
+        }
+    }
+}
+
+/// The signed distance from `p` (in the body's frame) to a primitive geom's surface.
+fn signed_distance(model: &HandModel, g: usize, p: &Vector3<f64>) -> Option<f64> {
+    let geom = &model.geoms[g];
+    let local = geom.quat.inverse() * (p - geom.pos);
+    Some(match &geom.shape {
+        GeomShape::Sphere { radius } => local.norm() - radius,
+        GeomShape::Capsule {
+            radius,
+            half_length,
+        } => {
+            let axial = local.z.clamp(-half_length, *half_length);
+            (local - Vector3::new(0.0, 0.0, axial)).norm() - radius
+        }
+        GeomShape::Box { half_extents } => {
+            let q = local.abs() - half_extents;
+            q.map(|x| x.max(0.0)).norm() + q.max().min(0.0)
+        }
+        _ => return None,
+    })
+}
+
+/// The signed distance from `p` to the union of a body's collision geoms.
+fn body_distance(model: &HandModel, body: usize, p: &Vector3<f64>) -> f64 {
+    (0..model.geoms.len())
+        .filter(|&g| model.geoms[g].body == body && model.geoms[g].collision)
+        .filter_map(|g| signed_distance(model, g, p))
+        .fold(f64::INFINITY, f64::min)
+}
+
+#[test]
+fn every_pad_lies_on_its_bodys_collision_surface_facing_out() {
+    for file in ["shadow_hand.xml", "human_hand.xml"] {
+        let model = load_mjcf(&bundled(file)).unwrap();
+        let segments = model
+            .pads
+            .iter()
+            .filter(|p| p.name.ends_with("_pad"))
+            .count();
+        assert!(segments >= 16, "{file}: {segments} pads");
+        for pad in &model.pads {
+            let d = body_distance(&model, pad.body, &pad.position);
+            assert!(d.abs() < 1e-9, "{file}: pad {} is {d} m off", pad.name);
+            // Outward: a step along the normal leaves the body, a step against it enters.
+            let h = 1e-4;
+            let out = body_distance(&model, pad.body, &(pad.position + pad.normal * h));
+            let inside = body_distance(&model, pad.body, &(pad.position - pad.normal * h));
+            assert!(
+                (out - h).abs() < 1e-9 && inside < 0.0,
+                "{file}: pad {} normal {:?}: {out} {inside}",
+                pad.name,
+                pad.normal
+            );
+        }
+    }
+}
