@@ -1,6 +1,7 @@
-//! Forward kinematics of all bodies plus five fingertip Jacobians for MuJoCo Menagerie's Shadow
-//! Hand (read from ../shared where present), per call; `tools/mujoco_kinematics_timing.py` times
-//! MuJoCo's `mj_kinematics` + 5 × `mj_jac` on the same model for comparison.
+//! Forward kinematics of all bodies plus five fingertip Jacobians for the bundled Shadow Hand and
+//! MuJoCo Menagerie's (read from ../shared where present), per call;
+//! `tools/mujoco_kinematics_timing.py` times MuJoCo's `mj_kinematics` + 5 × `mj_jac` on the same
+//! models for comparison.
 
 use criterion::{criterion_group, criterion_main, Criterion};
 use std::hint::black_box;
@@ -8,13 +9,24 @@ use std::path::PathBuf;
 use tendongrasp::hand::{load_mjcf, HandState};
 
 fn shadow(c: &mut Criterion) {
-    let file = PathBuf::from(env!("CARGO_MANIFEST_DIR"))
-        .join("../shared/reference/mujoco_menagerie/shadow_hand/right_hand.xml");
-    if !file.is_file() {
-        eprintln!("skipped: {} is absent", file.display());
-        return;
+    let root = PathBuf::from(env!("CARGO_MANIFEST_DIR"));
+    for (label, file) in [
+        ("bundled", root.join("hands/shadow_hand.xml")),
+        (
+            "menagerie",
+            root.join("../shared/reference/mujoco_menagerie/shadow_hand/right_hand.xml"),
+        ),
+    ] {
+        if !file.is_file() {
+            eprintln!("skipped: {} is absent", file.display());
+            continue;
+        }
+        fk_and_jacobians(c, label, &file);
     }
-    let model = load_mjcf(&file).unwrap();
+}
+
+fn fk_and_jacobians(c: &mut Criterion, label: &str, file: &std::path::Path) {
+    let model = load_mjcf(file).unwrap();
     let mut state = HandState::new(&model);
     let tips: Vec<usize> = [
         "rh_ffdistal",
@@ -28,7 +40,7 @@ fn shadow(c: &mut Criterion) {
     .collect();
     let mut jac = [Vec::new(), Vec::new(), Vec::new()];
     let mut k = 0;
-    c.bench_function("hand/shadow/fk_and_5_jacobians", |b| {
+    c.bench_function(&format!("hand/shadow_{label}/fk_and_5_jacobians"), |b| {
         b.iter(|| {
             k += 1;
             for (j, joint) in model.joints.iter().enumerate() {

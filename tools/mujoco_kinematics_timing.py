@@ -1,18 +1,21 @@
 #!/usr/bin/env python3
-"""Times MuJoCo's mj_kinematics + 5 fingertip mj_jac on the Menagerie Shadow Hand, per call
-(median of 20 batches of 2000 calls), to compare with `cargo bench --bench hand`.
+"""Times MuJoCo's mj_kinematics + 5 fingertip mj_jac on a Shadow Hand model, per call (median
+of 20 batches of 2000 calls), to compare with `cargo bench --bench hand`. The model is the
+Menagerie Shadow Hand, or the file given as the argument (e.g. hands/shadow_hand.xml).
 
-    pip install mujoco && python3 tools/mujoco_kinematics_timing.py
+    pip install mujoco && python3 tools/mujoco_kinematics_timing.py [MODEL.xml]
 """
 import os
 import statistics
+import sys
 import time
 
 import mujoco
 import numpy as np
 
 HERE = os.path.dirname(os.path.abspath(__file__))
-FILE = os.path.join(HERE, "..", "..", "shared", "reference", "mujoco_menagerie", "shadow_hand", "right_hand.xml")
+FILE = sys.argv[1] if len(sys.argv) > 1 else os.path.join(
+    HERE, "..", "..", "shared", "reference", "mujoco_menagerie", "shadow_hand", "right_hand.xml")
 
 m = mujoco.MjModel.from_xml_path(FILE)
 d = mujoco.MjData(m)
