@@ -24,7 +24,9 @@
 //! ```
 
 pub mod format;
+pub mod grasp;
 pub mod hand;
+pub mod ik;
 pub mod metric;
 pub mod object;
 pub mod task;

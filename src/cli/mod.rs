@@ -1,7 +1,9 @@
 //! Command-line arguments and dispatch.
 
+mod fit;
 mod hand;
 mod object;
+mod score;
 mod solve;
 
 use clap::{Parser, Subcommand};
@@ -18,6 +20,10 @@ pub struct Cli {
 enum Command {
     /// Solve a raw metric problem file: the largest wrench along each task wrench, and Q.
     Solve(solve::SolveArgs),
+    /// Score a posed grasp: its contacts and Q over a task.
+    Score(score::ScoreArgs),
+    /// Fit the hand's pads to targets on an object (inverse kinematics) and write the grasp.
+    Fit(fit::FitArgs),
     /// Hand models: forward kinematics.
     #[command(subcommand)]
     Hand(hand::HandCommand),
@@ -32,6 +38,8 @@ pub fn run(cli: Cli) -> anyhow::Result<()> {
         Command::Solve(args) => solve::run(args),
         Command::Object(command) => object::run(command),
         Command::Hand(command) => hand::run(command),
+        Command::Fit(args) => fit::run(args),
+        Command::Score(args) => score::run(args),
     }
 }
 

@@ -43,12 +43,18 @@ pub fn run(args: SolveArgs) -> anyhow::Result<()> {
     if args.json {
         println!("{}", serde_json::to_string_pretty(&quality_json(&quality))?);
     } else {
-        print!("{}", table(&args.file, &spec.problem, &quality));
+        print!(
+            "{}: {}\n\n{}",
+            args.file.display(),
+            describe(&spec.problem),
+            table(&quality)
+        );
     }
     Ok(())
 }
 
-fn describe(problem: &Problem) -> String {
+/// One line on the problem: contacts, joints and actuators, friction model.
+pub fn describe(problem: &Problem) -> String {
     let model = match problem.friction_model() {
         FrictionModel::Pyramid { sides } => format!("{sides}-sided friction pyramid"),
         FrictionModel::Cone => "exact friction cone".to_string(),
@@ -65,7 +71,7 @@ fn describe(problem: &Problem) -> String {
     format!("{} contacts, {hand}, {model}", problem.contacts().len())
 }
 
-fn wrench(t: &nalgebra::Vector6<f64>) -> String {
+pub fn wrench(t: &nalgebra::Vector6<f64>) -> String {
     let f: Vec<String> = t.iter().map(|v| format!("{v:.4}")).collect();
     format!("[{}]", f.join(", "))
 }
@@ -74,9 +80,9 @@ fn number(v: Option<f64>, digits: usize) -> String {
     v.map_or("-".to_string(), |x| format!("{x:.digits$}"))
 }
 
-/// The readable result table.
-fn table(file: &std::path::Path, problem: &Problem, q: &Quality) -> String {
-    let mut out = format!("{}: {}\n\n", file.display(), describe(problem));
+/// The readable result table: each task wrench's α and ratio, then Q.
+pub fn table(q: &Quality) -> String {
+    let mut out = String::new();
     let rows: Vec<[String; 5]> = q
         .directions
         .iter()

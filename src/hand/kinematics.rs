@@ -167,4 +167,38 @@ impl HandState {
             b = model.bodies[id].parent;
         }
     }
+
+    /// Calls `column(dof, ∂ω/∂q̇_dof)` for every rotational degree of freedom on the chain from
+    /// `body` to the root: the body's angular velocity per unit joint velocity (a hinge's
+    /// world axis; a ball's or free joint's body-frame axes; slides contribute nothing).
+    pub fn for_each_angular_column(
+        &self,
+        model: &HandModel,
+        body: usize,
+        mut column: impl FnMut(usize, Vector3<f64>),
+    ) {
+        let mut b = Some(body);
+        while let Some(id) = b {
+            for &j in &model.bodies[id].joints {
+                let joint = &model.joints[j];
+                let d = joint.dof_address;
+                let frame = self.body_quat[id];
+                match joint.kind {
+                    JointKind::Hinge => column(d, self.joint_axis[j]),
+                    JointKind::Slide => {}
+                    JointKind::Ball => {
+                        for k in 0..3 {
+                            column(d + k, frame * Vector3::ith(k, 1.0));
+                        }
+                    }
+                    JointKind::Free => {
+                        for k in 0..3 {
+                            column(d + 3 + k, frame * Vector3::ith(k, 1.0));
+                        }
+                    }
+                }
+            }
+            b = model.bodies[id].parent;
+        }
+    }
 }

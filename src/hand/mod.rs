@@ -10,6 +10,7 @@
 //! cylinder wraps, pulleys) take their moment arms at the current pose, as MuJoCo does.
 
 mod actuation;
+mod collision;
 pub mod inequalities;
 mod kinematics;
 mod mjcf;

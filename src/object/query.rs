@@ -16,7 +16,8 @@ pub struct SurfacePoint {
     pub normal: Vector3<f64>,
     /// The triangle's index.
     pub triangle: usize,
-    /// Distance from the query point (m, ≥ 0).
+    /// Distance from the query point (m, ≥ 0); for [`ObjectShape::nearest_contact`] the signed
+    /// distance between the shapes, negative when they overlap.
     pub distance: f64,
 }
 
@@ -62,6 +63,21 @@ impl Collider {
         })
     }
 
+    /// The radius of a sphere about the collider's origin that holds it.
+    fn bounding_radius(&self) -> f64 {
+        match self {
+            Collider::Sphere { radius } => *radius,
+            Collider::Capsule {
+                half_length,
+                radius,
+            } => half_length + radius,
+            Collider::Box { half_extents } => half_extents.norm(),
+            Collider::ConvexHull { points } => {
+                points.iter().map(|p| p.coords.norm()).fold(0.0, f64::max)
+            }
+        }
+    }
+
     /// Points of the collider's core and the radius around them (see
     /// [`ObjectShape::penetration`]).
     fn core(&self) -> (Vec<Point3<f64>>, f64) {
@@ -103,6 +119,8 @@ pub struct ObjectShape {
     mesh: TriangleMesh,
     trimesh: TriMesh,
     watertight: bool,
+    /// The mesh's bounding box.
+    bounds: [Point3<f64>; 2],
 }
 
 impl ObjectShape {
@@ -117,6 +135,7 @@ impl ObjectShape {
         let trimesh = TriMesh::with_flags(mesh.vertices.clone(), mesh.triangles.clone(), flags)
             .map_err(|_| ObjectError::NotWatertight("a BVH"))?;
         Ok(ObjectShape {
+            bounds: mesh.bounds(),
             mesh,
             trimesh,
             watertight,
@@ -195,6 +214,49 @@ impl ObjectShape {
         })
     }
 
+    /// The nearest point of the object's surface to a collider at `pose` (collider frame →
+    /// object frame), when the two are within `prediction` of each other or overlap: the
+    /// surface point with its triangle's outward normal and the signed distance between the
+    /// shapes (negative when they overlap; on a watertight object the overlap is also measured
+    /// as in [`ObjectShape::penetration`], which sees colliders deep inside).
+    pub fn nearest_contact(
+        &self,
+        collider: &Collider,
+        pose: &Isometry3<f64>,
+        prediction: f64,
+    ) -> Option<SurfacePoint> {
+        let shape = collider.shape()?;
+        let found = parry3d_f64::query::contact(
+            pose,
+            shape.as_ref(),
+            &Isometry3::identity(),
+            &self.trimesh,
+            prediction,
+        )
+        .ok()
+        .flatten();
+        let depth = if self.watertight {
+            self.penetration(collider, pose)
+        } else {
+            0.0
+        };
+        let (point, distance) = match found {
+            Some(c) => (c.point2, c.dist.min(-depth)),
+            None if depth > 0.0 => {
+                // Deep inside: the surface point nearest the collider's centre.
+                (self.closest_point(&(pose * Point3::origin())).point, -depth)
+            }
+            None => return None,
+        };
+        let surface = self.closest_point(&point);
+        Some(SurfacePoint {
+            point: surface.point,
+            normal: surface.normal,
+            triangle: surface.triangle,
+            distance,
+        })
+    }
+
     /// How deep a collider at `pose` (collider frame → object frame) penetrates the object
     /// (m, 0 when apart): the depth below the object's surface of the collider's deepest point.
     ///
@@ -220,17 +282,64 @@ impl ObjectShape {
             .flatten()
             .map_or(0.0, |c| (-c.dist).max(0.0));
         }
+        self.deepest_point(collider, pose)
+            .map_or(0.0, |d| d.depth.max(0.0))
+    }
+
+    /// The collider's deepest point relative to a watertight object's surface (`None` on an
+    /// open mesh): over the collider's core points `x` (see [`ObjectShape::penetration`]),
+    /// the one with the largest `r − signed_distance(x)`. Its depth is negative when the
+    /// collider is clear of the object (the clearance; for a collider far from the object's
+    /// bounding box, a lower bound of it, with the collider's origin as the point and no
+    /// normal). The depth's gradient with respect to
+    /// the core point is `−n`, `n` the outward normal of the nearest face.
+    pub fn deepest_point(&self, collider: &Collider, pose: &Isometry3<f64>) -> Option<Deepest> {
+        if !self.watertight {
+            return None;
+        }
+        // Far from the object's bounding box: clear, without querying the mesh.
+        let [lo, hi] = self.bounds;
+        let centre = Point3::from(pose.translation.vector);
+        let outside = centre
+            .coords
+            .zip_zip_map(&lo.coords, &hi.coords, |c, l, h| {
+                (l - c).max(c - h).max(0.0)
+            });
+        let clearance = outside.norm() - collider.bounding_radius();
+        if clearance > 0.0 {
+            return Some(Deepest {
+                core_point: centre,
+                depth: -clearance,
+                normal: Vector3::zeros(),
+            });
+        }
         let (core, radius) = collider.core();
         core.iter()
             .map(|x| {
-                let (surface, inside) = self.project(&(pose * x));
-                radius
-                    - if inside {
-                        -surface.distance
-                    } else {
-                        surface.distance
-                    }
+                let x = pose * x;
+                let (surface, inside) = self.project(&x);
+                let sd = if inside {
+                    -surface.distance
+                } else {
+                    surface.distance
+                };
+                Deepest {
+                    core_point: x,
+                    depth: radius - sd,
+                    normal: surface.normal,
+                }
             })
-            .fold(0.0, f64::max)
+            .max_by(|a, b| a.depth.total_cmp(&b.depth))
     }
+}
+
+/// A collider's deepest point in an object (see [`ObjectShape::deepest_point`]).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Deepest {
+    /// The core point (object frame).
+    pub core_point: Point3<f64>,
+    /// Its depth below the surface (m; negative: clearance).
+    pub depth: f64,
+    /// The outward normal of the nearest face (object frame).
+    pub normal: Vector3<f64>,
 }

@@ -1,0 +1,247 @@
+//! The metric problem of a posed grasp.
+//!
+//! In the scene frame: each contact `j` at `p_j` with inward normal `n_j` is a metric
+//! [`Contact`] (the friction pyramid's tangents by the problem format's default rule applied
+//! to `n_j`), task torques are about the object's centre of mass, and the task wrenches given in
+//! the object's frame are rotated into the scene, `[R f; R τ]`. The transmission is
+//! `Jᵀ [f; τ] = M a`:
+//!
+//! - `J`: per contact, the 3 rows `R_b J_p(p_j)` (the base rotation `R_b` times the hand-frame
+//!   Jacobian of the point fixed to the contact's body), and for a soft contact the row
+//!   `n_jᵀ R_b J_ω` (the body's angular velocity along the normal);
+//! - `M`: one column per actuator, its moment vector `m_a` at the pose
+//!   ([`crate::hand::HandState::actuator_moment`]) scaled to its largest force: with force
+//!   limits `[lo, hi]` and `F = max(|lo|, |hi|)`, the column is `s F m_a` with activation bounds
+//!   `s [lo, hi] / F` (sorted), `s = −1` for an actuator that can only pull (`hi ≤ 0`, MuJoCo's
+//!   sign for tendon tension) so that its activation runs over `[0, 1]`, else `s = 1`;
+//!   plus, for each joint inequality `q_a ≤ q_b` of the model that is active at the pose
+//!   (`q_b − q_a ≤ 1e-6`), the mechanism's reaction: a column `C (e_b − e_a)` with activation in
+//!   `[0, 1]` (the stop pushes `q_a` down and `q_b` up), `C` the largest torque any actuator
+//!   puts on either joint. For the Shadow hand's J1 ≤ J2 at J1 = J2 this lets the middle joint
+//!   carry more torque than the distal one, as a pinch needs; away from it the J0 tendon's equal
+//!   torques on J1 and J2 let a distal contact push only along lines parallel to the middle
+//!   phalanx.
+
+use super::contacts::SceneContact;
+use super::file::{FrictionModelName, MetricSettings};
+use super::scene::Scene;
+use super::GraspError;
+use crate::metric::{
+    direction_solver, evaluate_quality, Actuation, Backend, Contact, FrictionModel, Problem,
+    Quality, Transmission,
+};
+use crate::task::{Frame, Task};
+use nalgebra::{DMatrix, DVector, Vector6};
+
+fn friction_model(settings: &MetricSettings) -> FrictionModel {
+    match settings.friction_model {
+        FrictionModelName::Pyramid => FrictionModel::Pyramid {
+            sides: settings.pyramid_sides,
+        },
+        FrictionModelName::Cone => FrictionModel::Cone,
+    }
+}
+
+fn metric_contacts(contacts: &[SceneContact], settings: &MetricSettings) -> Vec<Contact> {
+    contacts
+        .iter()
+        .map(|c| {
+            let mut contact = Contact::point(c.point, c.normal, settings.friction);
+            contact.torsional_friction = settings.torsional_friction;
+            contact
+        })
+        .collect()
+}
+
+/// The hand's actuation at the scene's pose (see the module's documentation).
+pub fn actuation(scene: &Scene) -> Result<Actuation, GraspError> {
+    let model = &scene.hand;
+    let (nv, nu) = (model.nv, model.actuators.len());
+    let active: Vec<(usize, usize)> = model
+        .joint_inequalities
+        .iter()
+        .copied()
+        .filter(|&(a, b)| {
+            let q = |j: usize| scene.state.qpos[model.joints[j].qpos_address];
+            q(b) - q(a) <= 1e-6
+        })
+        .collect();
+    let columns = nu + active.len();
+    let mut matrix = DMatrix::zeros(nv, columns);
+    let mut lower = DVector::zeros(columns);
+    let mut upper = DVector::zeros(columns);
+    let mut moment = vec![0.0; nv];
+    for (a, actuator) in model.actuators.iter().enumerate() {
+        let [lo, hi] = actuator.force_limits().ok_or_else(|| {
+            GraspError::invalid(
+                &format!(
+                    "actuator `{}`",
+                    actuator.name.as_deref().unwrap_or("(unnamed)")
+                ),
+                format!(
+                    "{} gives it no force limits: the metric needs each actuator's largest force (add forcerange, or effort in URDF)",
+                    scene.hand_path.display()
+                ),
+            )
+        })?;
+        let scale = lo.abs().max(hi.abs());
+        if scale == 0.0 {
+            continue;
+        }
+        let sign = if hi <= 0.0 { -1.0 } else { 1.0 };
+        scene.state.actuator_moment(model, a, &mut moment);
+        for (dof, m) in moment.iter().enumerate() {
+            matrix[(dof, a)] = sign * scale * m;
+        }
+        let (x, y) = (sign * lo / scale, sign * hi / scale);
+        lower[a] = x.min(y);
+        upper[a] = x.max(y);
+    }
+    for (k, &(a, b)) in active.iter().enumerate() {
+        let (da, db) = (model.joints[a].dof_address, model.joints[b].dof_address);
+        let capacity = (0..nu)
+            .map(|c| matrix[(da, c)].abs().max(matrix[(db, c)].abs()))
+            .fold(0.0, f64::max);
+        matrix[(da, nu + k)] = -capacity;
+        matrix[(db, nu + k)] = capacity;
+        upper[nu + k] = 1.0;
+    }
+    Ok(Actuation {
+        matrix,
+        lower,
+        upper,
+    })
+}
+
+/// The contact Jacobian in the scene frame (see the module's documentation).
+pub fn contact_jacobian(
+    scene: &Scene,
+    contacts: &[SceneContact],
+    settings: &MetricSettings,
+) -> DMatrix<f64> {
+    let model = &scene.hand;
+    let soft = settings.torsional_friction > 0.0;
+    let rows = contacts.len() * if soft { 4 } else { 3 };
+    let mut jacobian = DMatrix::zeros(rows, model.nv);
+    let rotation = scene.base_pose.rotation;
+    let mut row = 0;
+    for c in contacts {
+        let p = scene
+            .base_pose
+            .inverse_transform_point(&c.point.into())
+            .coords;
+        scene
+            .state
+            .for_each_jacobian_column(model, c.body, &p, |dof, v| {
+                let w = rotation * v;
+                for k in 0..3 {
+                    jacobian[(row + k, dof)] = w[k];
+                }
+            });
+        row += 3;
+        if soft {
+            scene
+                .state
+                .for_each_angular_column(model, c.body, |dof, v| {
+                    jacobian[(row, dof)] = c.normal.dot(&(rotation * v));
+                });
+            row += 1;
+        }
+    }
+    jacobian
+}
+
+/// The metric problem of the hand at these contacts.
+pub fn metric_problem(
+    scene: &Scene,
+    contacts: &[SceneContact],
+    settings: &MetricSettings,
+) -> Result<Problem, GraspError> {
+    let transmission = Transmission {
+        jacobian: contact_jacobian(scene, contacts, settings),
+        actuation: actuation(scene)?,
+    };
+    Ok(Problem::new(
+        metric_contacts(contacts, settings),
+        scene.center_of_mass_in_scene(),
+        friction_model(settings),
+        Some(transmission),
+    )?)
+}
+
+/// The abstract contact model at the same contacts: identical, independent contacts with
+/// normal force at most `max_normal_force` (N).
+pub fn abstract_problem(
+    scene: &Scene,
+    contacts: &[SceneContact],
+    settings: &MetricSettings,
+    max_normal_force: f64,
+) -> Result<Problem, GraspError> {
+    let contacts = metric_contacts(contacts, settings)
+        .into_iter()
+        .map(|c| c.with_max_normal_force(max_normal_force))
+        .collect();
+    Ok(Problem::new(
+        contacts,
+        scene.center_of_mass_in_scene(),
+        friction_model(settings),
+        None,
+    )?)
+}
+
+/// The task's wrenches in the scene frame: object-frame wrenches rotated by the object's pose.
+pub fn task_in_scene(scene: &Scene, task: &Task) -> Vec<Vector6<f64>> {
+    let r = scene.object_pose.rotation;
+    task.wrenches
+        .iter()
+        .map(|w| match task.frame {
+            Frame::World => *w,
+            Frame::Object => {
+                let f = r * w.fixed_rows::<3>(0).into_owned();
+                let t = r * w.fixed_rows::<3>(3).into_owned();
+                Vector6::new(f.x, f.y, f.z, t.x, t.y, t.z)
+            }
+        })
+        .collect()
+}
+
+/// A scored grasp.
+#[derive(Debug, Clone)]
+pub struct Score {
+    /// The contacts used.
+    pub contacts: Vec<SceneContact>,
+    /// The hand's deepest penetration into the object (m).
+    pub penetration: f64,
+    /// The metric problem.
+    pub problem: Problem,
+    /// The task wrenches in the scene frame.
+    pub wrenches: Vec<Vector6<f64>>,
+    /// The metric's result.
+    pub quality: Quality,
+}
+
+/// Scores the scene's grasp at `contacts` for `task`.
+pub fn score(
+    scene: &Scene,
+    contacts: Vec<SceneContact>,
+    settings: &MetricSettings,
+    task: &Task,
+) -> Result<Score, GraspError> {
+    if contacts.is_empty() {
+        return Err(GraspError::invalid(
+            "contacts",
+            "the hand does not touch the object (no collision geom within the contact tolerance): move it closer, raise --tolerance, or give contacts explicitly",
+        ));
+    }
+    let problem = metric_problem(scene, &contacts, settings)?;
+    let wrenches = task_in_scene(scene, task);
+    let mut solver = direction_solver(&problem, Backend::Auto)?;
+    let quality = evaluate_quality(solver.as_mut(), &wrenches)?;
+    Ok(Score {
+        penetration: super::contacts::max_penetration(scene),
+        contacts,
+        problem,
+        wrenches,
+        quality,
+    })
+}

@@ -1,0 +1,140 @@
+//! Contacts between the posed hand and the object.
+//!
+//! A contact exists where a hand collision geom is within the tolerance (1 mm by default) of
+//! the object's surface or overlaps it: one per geom, at the object's surface point nearest the
+//! geom, with the inward normal of the object's face there (the direction the finger pushes),
+//! on the geom's body (whose Jacobian at that point carries the contact force to the joints).
+//! Geoms are used as their colliders ([`crate::hand::GeomShape::collider`]); planes are
+//! skipped.
+
+use super::file::ContactSpec;
+use super::scene::Scene;
+use super::GraspError;
+use crate::hand::HandModel;
+use nalgebra::{Isometry3, Point3, Vector3};
+
+/// The default detection tolerance (m).
+pub const DEFAULT_CONTACT_TOLERANCE: f64 = 1e-3;
+
+/// A contact in the scene.
+#[derive(Debug, Clone, PartialEq)]
+pub struct SceneContact {
+    /// The hand body.
+    pub body: usize,
+    /// The geom it was found on (`None` for an explicit contact).
+    pub geom: Option<usize>,
+    /// The nearest pad of the body (within 1 cm), or the explicit contact's pad.
+    pub pad: Option<String>,
+    /// The point (m, scene frame), on the object's surface.
+    pub point: Vector3<f64>,
+    /// The unit normal into the object (scene frame).
+    pub normal: Vector3<f64>,
+    /// How far the geom penetrates the object (m; negative: the gap to it).
+    pub depth: f64,
+}
+
+/// A geom's pose in the object's frame.
+fn geom_in_object(scene: &Scene, g: usize) -> Isometry3<f64> {
+    scene.object_pose.inverse() * scene.base_pose * scene.state.geom_pose(&scene.hand, g)
+}
+
+/// The nearest pad of `body` to a scene point, within 1 cm.
+fn nearest_pad(scene: &Scene, body: usize, point: &Vector3<f64>) -> Option<String> {
+    let local = body_local(scene, body, point);
+    scene
+        .hand
+        .pads
+        .iter()
+        .filter(|p| p.body == body)
+        .map(|p| ((p.position - local).norm(), &p.name))
+        .filter(|(d, _)| *d < 0.01)
+        .min_by(|a, b| a.0.total_cmp(&b.0))
+        .map(|(_, n)| n.clone())
+}
+
+/// A scene point in a body's frame.
+fn body_local(scene: &Scene, body: usize, point: &Vector3<f64>) -> Vector3<f64> {
+    let in_hand = scene
+        .base_pose
+        .inverse_transform_point(&Point3::from(*point));
+    scene.state.body_quat[body]
+        .inverse_transform_vector(&(in_hand.coords - scene.state.body_pos[body]))
+}
+
+/// The contacts of the posed hand with the object (see the module's documentation).
+pub fn detect_contacts(scene: &Scene, tolerance: f64) -> Vec<SceneContact> {
+    let model: &HandModel = &scene.hand;
+    (0..model.geoms.len())
+        .filter(|&g| model.geoms[g].collision)
+        .filter_map(|g| {
+            let collider = model.geoms[g].shape.collider()?;
+            let found =
+                scene
+                    .object
+                    .nearest_contact(&collider, &geom_in_object(scene, g), tolerance)?;
+            if found.distance > tolerance {
+                return None;
+            }
+            let point = (scene.object_pose * found.point).coords;
+            let normal = -(scene.object_pose.rotation * found.normal);
+            let body = model.geoms[g].body;
+            Some(SceneContact {
+                body,
+                geom: Some(g),
+                pad: nearest_pad(scene, body, &point),
+                point,
+                normal,
+                depth: -found.distance,
+            })
+        })
+        .collect()
+}
+
+/// The deepest penetration of any hand collision geom into the object (m, 0 when none).
+pub fn max_penetration(scene: &Scene) -> f64 {
+    scene.state.penetration(
+        &scene.hand,
+        &scene.base_pose,
+        &scene.object,
+        &scene.object_pose,
+    )
+}
+
+/// Explicit contacts from a grasp file, their bodies looked up by name (the hand's fixed root
+/// included, `world` for the hand file's world body).
+pub fn explicit_contacts(
+    scene: &Scene,
+    specs: &[ContactSpec],
+) -> Result<Vec<SceneContact>, GraspError> {
+    specs
+        .iter()
+        .enumerate()
+        .map(|(k, c)| {
+            let body = scene.hand.body(&c.body).ok_or_else(|| {
+                GraspError::invalid(
+                    &format!("contacts[{k}].body"),
+                    format!("{} has no body `{}`", scene.hand_path.display(), c.body),
+                )
+            })?;
+            if let Some(pad) = &c.pad {
+                if !scene.hand.pads.iter().any(|p| &p.name == pad) {
+                    return Err(GraspError::invalid(
+                        &format!("contacts[{k}].pad"),
+                        format!(
+                            "{} has no pad `{pad}` (see `hand info`)",
+                            scene.hand_path.display()
+                        ),
+                    ));
+                }
+            }
+            Ok(SceneContact {
+                body,
+                geom: None,
+                pad: c.pad.clone(),
+                point: Vector3::from(c.point),
+                normal: Vector3::from(c.normal),
+                depth: 0.0,
+            })
+        })
+        .collect()
+}

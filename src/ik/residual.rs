@@ -1,0 +1,336 @@
+//! The fitting residual and its Jacobian, from the hand's analytic point and angular Jacobians.
+//!
+//! Variables `x`: with a free base, its translation `t` and a rotation vector `ω` (the base
+//! rotation is `R = exp(ω) R₀`, `R₀` the starting rotation), then one value per hinge and slide
+//! joint that is not locked. For target `k` on pad `k` (point `p` and outward normal `n` fixed to body `b`, in the
+//! hand's frame after forward kinematics), with target point `T` and inward normal `N`:
+//!
+//! ```text
+//! r_pos = w_p (t + R p − T)            ∂/∂t = w_p I,  ∂/∂ω = −w_p [R p]× J_l(ω),  ∂/∂q = w_p R J_p
+//! r_nrm = w_n (R n − N)                ∂/∂ω = −w_n [R n]× J_l(ω),  ∂/∂q = w_n (R J_ω) × (R n)
+//! r_pen = w_p max(0, d_g − s)          ∂/∂x = −w_p n_oᵀ ∂x*/∂x   (d_g > s)
+//! ```
+//!
+//! `J_l(ω) = I + (1 − cos θ)/θ² [ω]× + (θ − sin θ)/θ³ [ω]×²` is SO(3)'s left Jacobian
+//! (`θ = ‖ω‖`), `J_p` and `J_ω` the hand's point and angular Jacobians, `d_g` the depth of
+//! collision geom `g` in the object at its deepest core point `x*` with the nearest face's
+//! outward normal `n_o` (both in the scene), `s` a slack below which a depth costs nothing (half
+//! the accepted penetration: a pad resting on its target touches the object, and a cost that
+//! starts exactly at contact would make the residual non-smooth at the solution). Weights: `w_p = 1000` (residuals in millimetres),
+//! `w_n = 10` (a unit of normal mismatch counts as 10 mm).
+
+use super::levenberg_marquardt::Project;
+use super::{FitOptions, Obstacle};
+use crate::hand::{HandModel, HandState, JointKind};
+use crate::object::Collider;
+use argmin::core::{Error, Jacobian, Operator};
+use nalgebra::{DMatrix, DVector, Isometry3, Matrix3, Translation3, UnitQuaternion, Vector3};
+use std::cell::RefCell;
+
+/// Position weight (1/m): residuals in millimetres.
+pub const POSITION_WEIGHT: f64 = 1000.0;
+/// Normal weight: a unit of normal mismatch counts as 10 mm.
+pub const NORMAL_WEIGHT: f64 = 10.0;
+
+/// A pad's target in the scene.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Target {
+    /// The pad (index into the model's pads).
+    pub pad: usize,
+    /// The point (m).
+    pub point: Vector3<f64>,
+    /// The object's inward unit normal there: the pad's outward normal should equal it.
+    pub normal: Vector3<f64>,
+}
+
+fn skew(v: &Vector3<f64>) -> Matrix3<f64> {
+    Matrix3::new(0.0, -v.z, v.y, v.z, 0.0, -v.x, -v.y, v.x, 0.0)
+}
+
+/// SO(3)'s left Jacobian at `ω`.
+fn left_jacobian(w: &Vector3<f64>) -> Matrix3<f64> {
+    let theta = w.norm();
+    let k = skew(w);
+    let (a, b) = if theta < 1e-6 {
+        (0.5, 1.0 / 6.0)
+    } else {
+        (
+            (1.0 - theta.cos()) / (theta * theta),
+            (theta - theta.sin()) / (theta * theta * theta),
+        )
+    };
+    Matrix3::identity() + k * a + k * k * b
+}
+
+/// The fitting problem (see the module's documentation).
+pub struct FitProblem<'a> {
+    pub(super) model: &'a HandModel,
+    pub(super) targets: &'a [Target],
+    pub(super) obstacle: Option<Obstacle<'a>>,
+    /// Colliders of the collision geoms, for the penetration rows.
+    colliders: Vec<(usize, Collider)>,
+    /// Depth below which penetration costs nothing (m).
+    penetration_slack: f64,
+    /// Whether the base moves.
+    pub(super) free_base: bool,
+    pub(super) start_base: Isometry3<f64>,
+    pub(super) start_qpos: Vec<f64>,
+    /// The joints that are variables (hinges and slides), in order.
+    pub(super) joints: Vec<usize>,
+    /// Variable index of each degree of freedom, if it is one.
+    dof_variable: Vec<Option<usize>>,
+    state: RefCell<HandState>,
+}
+
+impl<'a> FitProblem<'a> {
+    /// The problem of fitting `targets` from a start, with the options' free or fixed base,
+    /// locked joints and penetration slack (half the accepted penetration).
+    pub fn new(
+        model: &'a HandModel,
+        targets: &'a [Target],
+        obstacle: Option<Obstacle<'a>>,
+        start_base: Isometry3<f64>,
+        start_qpos: Vec<f64>,
+        options: &FitOptions,
+    ) -> Self {
+        let free_base = !options.fixed_base;
+        let locked = &options.locked;
+        let penetration_slack = 0.5 * options.penetration_tolerance;
+        let offset = if free_base { 6 } else { 0 };
+        let joints: Vec<usize> = (0..model.joints.len())
+            .filter(|&j| matches!(model.joints[j].kind, JointKind::Hinge | JointKind::Slide))
+            .filter(|j| !locked.contains(j))
+            .collect();
+        let mut dof_variable = vec![None; model.nv];
+        for (i, &j) in joints.iter().enumerate() {
+            dof_variable[model.joints[j].dof_address] = Some(offset + i);
+        }
+        let colliders = if obstacle.is_some_and(|o| o.shape.is_watertight()) {
+            (0..model.geoms.len())
+                .filter(|&g| model.geoms[g].collision)
+                .filter_map(|g| Some((g, model.geoms[g].shape.collider()?)))
+                .collect()
+        } else {
+            Vec::new()
+        };
+        FitProblem {
+            model,
+            targets,
+            obstacle,
+            colliders,
+            penetration_slack,
+            free_base,
+            start_base,
+            start_qpos,
+            joints,
+            dof_variable,
+            state: RefCell::new(HandState::new(model)),
+        }
+    }
+
+    /// The number of variables.
+    pub fn variable_count(&self) -> usize {
+        self.joints.len() + if self.free_base { 6 } else { 0 }
+    }
+
+    /// The starting point's variables.
+    pub fn start(&self) -> DVector<f64> {
+        let mut x = DVector::zeros(self.variable_count());
+        let offset = if self.free_base {
+            x.fixed_rows_mut::<3>(0)
+                .copy_from(&self.start_base.translation.vector);
+            6
+        } else {
+            0
+        };
+        for (i, &j) in self.joints.iter().enumerate() {
+            x[offset + i] = self.start_qpos[self.model.joints[j].qpos_address];
+        }
+        x
+    }
+
+    /// The base pose and joint positions of variables `x`.
+    pub fn pose(&self, x: &DVector<f64>) -> (Isometry3<f64>, Vec<f64>) {
+        let mut qpos = self.start_qpos.clone();
+        let (base, offset) = if self.free_base {
+            let w = Vector3::new(x[3], x[4], x[5]);
+            let rotation = UnitQuaternion::from_scaled_axis(w) * self.start_base.rotation;
+            (
+                Isometry3::from_parts(Translation3::new(x[0], x[1], x[2]), rotation),
+                6,
+            )
+        } else {
+            (self.start_base, 0)
+        };
+        for (i, &j) in self.joints.iter().enumerate() {
+            qpos[self.model.joints[j].qpos_address] = x[offset + i];
+        }
+        (base, qpos)
+    }
+
+    /// Residuals and, if asked, their Jacobian at `x`.
+    fn evaluate(&self, x: &DVector<f64>, mut jacobian: Option<&mut DMatrix<f64>>) -> DVector<f64> {
+        let (base, qpos) = self.pose(x);
+        let mut state = self.state.borrow_mut();
+        state.qpos.copy_from_slice(&qpos);
+        state.forward(self.model);
+        let rows = 6 * self.targets.len() + self.colliders.len();
+        let mut r = DVector::zeros(rows);
+        if let Some(j) = jacobian.as_deref_mut() {
+            *j = DMatrix::zeros(rows, x.len());
+        }
+        let rotation = base.rotation;
+        let lj = if self.free_base {
+            left_jacobian(&Vector3::new(x[3], x[4], x[5]))
+        } else {
+            Matrix3::identity()
+        };
+        let dof_variable = &self.dof_variable;
+        // Adds `weight · ∂X/∂x` of the scene point X (fixed to `body`, hand-frame point `p`)
+        // projected by `project` (a 3×3 map applied to the point's derivative) into `rows`.
+        let add_point = |j: &mut DMatrix<f64>,
+                         row: usize,
+                         count: usize,
+                         body: usize,
+                         p: &Vector3<f64>,
+                         project: &dyn Fn(Vector3<f64>) -> Vector3<f64>| {
+            let lever = rotation * p;
+            if self.free_base {
+                for c in 0..3 {
+                    let e = project(Vector3::ith(c, 1.0));
+                    let w = project(-skew(&lever) * lj.column(c));
+                    for k in 0..count {
+                        j[(row + k, c)] = e[k];
+                        j[(row + k, 3 + c)] = w[k];
+                    }
+                }
+            }
+            state.for_each_jacobian_column(self.model, body, p, |dof, v| {
+                if let Some(var) = dof_variable[dof] {
+                    let d = project(rotation * v);
+                    for k in 0..count {
+                        j[(row + k, var)] = d[k];
+                    }
+                }
+            });
+        };
+        for (k, t) in self.targets.iter().enumerate() {
+            let pad = &self.model.pads[t.pad];
+            let b = pad.body;
+            let p = state.body_pos[b] + state.body_quat[b] * pad.position;
+            let n = rotation * (state.body_quat[b] * pad.normal);
+            let world = base * nalgebra::Point3::from(p);
+            let row = 6 * k;
+            r.fixed_rows_mut::<3>(row)
+                .copy_from(&((world.coords - t.point) * POSITION_WEIGHT));
+            r.fixed_rows_mut::<3>(row + 3)
+                .copy_from(&((n - t.normal) * NORMAL_WEIGHT));
+            if let Some(j) = jacobian.as_deref_mut() {
+                add_point(j, row, 3, b, &p, &|v| v * POSITION_WEIGHT);
+                if self.free_base {
+                    let d = -skew(&n) * lj * NORMAL_WEIGHT;
+                    for c in 0..3 {
+                        for i in 0..3 {
+                            j[(row + 3 + i, 3 + c)] = d[(i, c)];
+                        }
+                    }
+                }
+                state.for_each_angular_column(self.model, b, |dof, v| {
+                    if let Some(var) = dof_variable[dof] {
+                        let d = (rotation * v).cross(&n) * NORMAL_WEIGHT;
+                        for i in 0..3 {
+                            j[(row + 3 + i, var)] = d[i];
+                        }
+                    }
+                });
+            }
+        }
+        if let Some(obstacle) = &self.obstacle {
+            let to_object = obstacle.pose.inverse() * base;
+            for (i, (g, collider)) in self.colliders.iter().enumerate() {
+                let geom = &self.model.geoms[*g];
+                let pose = to_object * state.geom_pose(self.model, *g);
+                let Some(deepest) = obstacle.shape.deepest_point(collider, &pose) else {
+                    continue;
+                };
+                let excess = deepest.depth - self.penetration_slack;
+                if excess <= 0.0 {
+                    continue;
+                }
+                let row = 6 * self.targets.len() + i;
+                r[row] = POSITION_WEIGHT * excess;
+                if let Some(j) = jacobian.as_deref_mut() {
+                    let n = obstacle.pose.rotation * deepest.normal;
+                    let p = base.inverse() * (obstacle.pose * deepest.core_point);
+                    add_point(j, row, 1, geom.body, &p.coords, &|v| {
+                        Vector3::new(-POSITION_WEIGHT * n.dot(&v), 0.0, 0.0)
+                    });
+                }
+            }
+        }
+        r
+    }
+}
+
+impl Operator for FitProblem<'_> {
+    type Param = DVector<f64>;
+    type Output = DVector<f64>;
+
+    fn apply(&self, x: &Self::Param) -> Result<Self::Output, Error> {
+        Ok(self.evaluate(x, None))
+    }
+}
+
+impl Jacobian for FitProblem<'_> {
+    type Param = DVector<f64>;
+    type Jacobian = DMatrix<f64>;
+
+    fn jacobian(&self, x: &Self::Param) -> Result<Self::Jacobian, Error> {
+        let mut j = DMatrix::zeros(0, 0);
+        self.evaluate(x, Some(&mut j));
+        Ok(j)
+    }
+}
+
+impl Project for FitProblem<'_> {
+    fn bounds(&self) -> (DVector<f64>, DVector<f64>) {
+        let n = self.variable_count();
+        let offset = if self.free_base { 6 } else { 0 };
+        let mut lower = DVector::from_element(n, f64::NEG_INFINITY);
+        let mut upper = DVector::from_element(n, f64::INFINITY);
+        for (i, &j) in self.joints.iter().enumerate() {
+            if let Some([lo, hi]) = self.model.joints[j].range {
+                lower[offset + i] = lo;
+                upper[offset + i] = hi;
+            }
+        }
+        (lower, upper)
+    }
+
+    /// Joint ranges as hard bounds, then each inequality `q_a ≤ q_b` of the model: a violating
+    /// pair moves to its mean (clamped into both ranges).
+    fn project(&self, x: &mut DVector<f64>) {
+        let offset = if self.free_base { 6 } else { 0 };
+        let variable = |joint: usize| self.joints.iter().position(|&j| j == joint);
+        for (i, &j) in self.joints.iter().enumerate() {
+            if let Some([lo, hi]) = self.model.joints[j].range {
+                x[offset + i] = x[offset + i].clamp(lo, hi);
+            }
+        }
+        for &(a, b) in &self.model.joint_inequalities {
+            let (Some(ia), Some(ib)) = (variable(a), variable(b)) else {
+                continue;
+            };
+            let (qa, qb) = (x[offset + ia], x[offset + ib]);
+            if qa > qb {
+                let mean = 0.5 * (qa + qb);
+                let clamp = |j: usize, v: f64| match self.model.joints[j].range {
+                    Some([lo, hi]) => v.clamp(lo, hi),
+                    None => v,
+                };
+                x[offset + ia] = clamp(a, mean);
+                x[offset + ib] = clamp(b, mean).max(x[offset + ia]);
+            }
+        }
+    }
+}
