@@ -29,4 +29,5 @@ pub mod hand;
 pub mod ik;
 pub mod metric;
 pub mod object;
+pub mod report;
 pub mod task;

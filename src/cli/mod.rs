@@ -1,6 +1,7 @@
 //! Command-line arguments and dispatch.
 
 mod fit;
+mod forces;
 mod hand;
 mod object;
 mod score;
@@ -22,6 +23,9 @@ enum Command {
     Solve(solve::SolveArgs),
     /// Score a posed grasp: its contacts and Q over a task.
     Score(score::ScoreArgs),
+    /// The extreme forces a posed grasp can apply along the object's axes, against the abstract
+    /// contact model.
+    Forces(forces::ForcesArgs),
     /// Fit the hand's pads to targets on an object (inverse kinematics) and write the grasp.
     Fit(fit::FitArgs),
     /// Hand models: forward kinematics.
@@ -40,6 +44,7 @@ pub fn run(cli: Cli) -> anyhow::Result<()> {
         Command::Hand(command) => hand::run(command),
         Command::Fit(args) => fit::run(args),
         Command::Score(args) => score::run(args),
+        Command::Forces(args) => forces::run(args),
     }
 }
 

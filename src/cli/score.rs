@@ -150,11 +150,14 @@ fn report(path: &Path, scene: &Scene, s: &Score, ik_residual: Option<f64>) -> St
                 f.x, f.y, f.z
             );
         }
+        // Actuators, then the reactions of active joint inequalities (see `grasp::actuation`).
         let names: Vec<String> = scene
             .hand
             .actuators
             .iter()
             .map(|a| a.name.clone().unwrap_or_default())
+            .chain((0..).map(|k| format!("joint-inequality reaction {k}")))
+            .take(d.activations.len())
             .collect();
         let active: Vec<String> = d
             .activations

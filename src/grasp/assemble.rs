@@ -245,3 +245,31 @@ pub fn score(
         quality,
     })
 }
+
+/// The six directions of `forces`: ±x, ±y, ±z of the object's frame, as pure forces.
+pub const FORCE_AXES: [(&str, [f64; 3]); 6] = [
+    ("+x", [1.0, 0.0, 0.0]),
+    ("-x", [-1.0, 0.0, 0.0]),
+    ("+y", [0.0, 1.0, 0.0]),
+    ("-y", [0.0, -1.0, 0.0]),
+    ("+z", [0.0, 0.0, 1.0]),
+    ("-z", [0.0, 0.0, -1.0]),
+];
+
+/// The largest pure force (no torque about the centre of mass) the problem's contacts can apply
+/// along each of [`FORCE_AXES`] (the paper's Figures 3 and 6), as a [`Quality`] over those
+/// six unit forces: each direction's `alpha` is the force in newtons.
+pub fn extreme_forces(scene: &Scene, problem: &Problem) -> Result<Quality, GraspError> {
+    let task = Task {
+        wrenches: FORCE_AXES
+            .iter()
+            .map(|(_, d)| Vector6::new(d[0], d[1], d[2], 0.0, 0.0, 0.0))
+            .collect(),
+        frame: Frame::Object,
+    };
+    let mut solver = direction_solver(problem, Backend::Auto)?;
+    Ok(evaluate_quality(
+        solver.as_mut(),
+        &task_in_scene(scene, &task),
+    )?)
+}

@@ -10,7 +10,8 @@ mod scene;
 mod targets;
 
 pub use assemble::{
-    abstract_problem, actuation, contact_jacobian, metric_problem, score, task_in_scene, Score,
+    abstract_problem, actuation, contact_jacobian, extreme_forces, metric_problem, score,
+    task_in_scene, Score, FORCE_AXES,
 };
 pub use contacts::{
     detect_contacts, explicit_contacts, max_penetration, SceneContact, DEFAULT_CONTACT_TOLERANCE,

@@ -1,0 +1,137 @@
+//! `tendongrasp forces --grasp G.json [--plot forces.svg]`.
+
+use super::score::load;
+use anyhow::Context;
+use clap::Args;
+use serde_json::json;
+use std::path::PathBuf;
+use tendongrasp::grasp::{
+    abstract_problem, extreme_forces, metric_problem, DEFAULT_CONTACT_TOLERANCE, FORCE_AXES,
+};
+use tendongrasp::metric::Quality;
+use tendongrasp::report::{bar_chart_svg, BarSeries};
+
+#[derive(Debug, Args)]
+pub struct ForcesArgs {
+    /// The grasp file (JSON).
+    #[arg(long)]
+    grasp: PathBuf,
+    /// Write an SVG bar chart of the forces here.
+    #[arg(long)]
+    plot: Option<PathBuf>,
+    /// Overwrite `--plot` if it exists.
+    #[arg(long)]
+    force: bool,
+    /// The abstract model's largest normal force per contact (N; the paper's 13.94 N).
+    #[arg(long, default_value_t = 13.94)]
+    normal_force: f64,
+    /// Use this hand file instead of the grasp's.
+    #[arg(long)]
+    hand: Option<PathBuf>,
+    /// Use this object file instead of the grasp's.
+    #[arg(long)]
+    object: Option<PathBuf>,
+    /// Contact detection tolerance (m).
+    #[arg(long, default_value_t = DEFAULT_CONTACT_TOLERANCE)]
+    tolerance: f64,
+    /// Print JSON.
+    #[arg(long)]
+    json: bool,
+}
+
+fn forces(q: &Quality) -> Vec<Option<f64>> {
+    q.directions.iter().map(|d| d.solution.alpha).collect()
+}
+
+pub fn run(args: ForcesArgs) -> anyhow::Result<()> {
+    if !(args.normal_force.is_finite() && args.normal_force > 0.0) {
+        anyhow::bail!("--normal-force must be a positive force in newtons");
+    }
+    if let Some(plot) = &args.plot {
+        if plot.exists() && !args.force {
+            anyhow::bail!("{} exists: pass --force to overwrite it", plot.display());
+        }
+    }
+    let (grasp, scene, contacts) = load(
+        &args.grasp,
+        args.hand.as_deref(),
+        args.object.as_deref(),
+        args.tolerance,
+    )?;
+    if contacts.is_empty() {
+        anyhow::bail!(
+            "{}: the hand does not touch the object: no contacts within {} m",
+            args.grasp.display(),
+            args.tolerance
+        );
+    }
+    let settings = grasp.metric.unwrap_or_default();
+    let context = || args.grasp.display().to_string();
+    let hand = extreme_forces(
+        &scene,
+        &metric_problem(&scene, &contacts, &settings).with_context(context)?,
+    )
+    .with_context(context)?;
+    let abstract_model = extreme_forces(
+        &scene,
+        &abstract_problem(&scene, &contacts, &settings, args.normal_force).with_context(context)?,
+    )
+    .with_context(context)?;
+    let (h, a) = (forces(&hand), forces(&abstract_model));
+    let labels: Vec<String> = FORCE_AXES.iter().map(|(n, _)| n.to_string()).collect();
+    if args.json {
+        let rows: Vec<_> = labels
+            .iter()
+            .zip(h.iter().zip(&a))
+            .map(|(l, (h, a))| json!({ "direction": l, "hand": h, "abstract": a }))
+            .collect();
+        println!(
+            "{}",
+            serde_json::to_string_pretty(
+                &json!({ "frame": "object", "unit": "N", "normal_force": args.normal_force, "friction": settings.friction, "forces": rows })
+            )?
+        );
+    } else {
+        println!(
+            "{}: extreme forces along the object's axes (N), {} contacts, μ = {}",
+            args.grasp.display(),
+            contacts.len(),
+            settings.friction
+        );
+        println!(
+            "  direction      hand   abstract (N = {} N)",
+            args.normal_force
+        );
+        let cell = |v: Option<f64>| v.map_or("-".to_string(), |x| format!("{x:.3}"));
+        for (l, (h, a)) in labels.iter().zip(h.iter().zip(&a)) {
+            println!("  {l:>9} {:>9} {:>10}", cell(*h), cell(*a));
+        }
+    }
+    if let Some(plot) = &args.plot {
+        let name = scene
+            .hand_path
+            .file_stem()
+            .map(|s| s.to_string_lossy().to_string())
+            .unwrap_or_default();
+        let svg = bar_chart_svg(
+            &format!("Extreme forces of {}", args.grasp.display()),
+            "force (N)",
+            &labels,
+            &[
+                BarSeries {
+                    name: format!("hand ({name})"),
+                    colour: "#3b6ea8".into(),
+                    values: h,
+                },
+                BarSeries {
+                    name: format!("abstract contacts (N = {} N)", args.normal_force),
+                    colour: "#d9893b".into(),
+                    values: a,
+                },
+            ],
+        );
+        std::fs::write(plot, svg).with_context(|| format!("{}: cannot write", plot.display()))?;
+        eprintln!("wrote {}", plot.display());
+    }
+    Ok(())
+}

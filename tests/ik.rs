@@ -1,0 +1,352 @@
+//! Inverse kinematics on the bundled hands: reachable targets (made by forward kinematics of a
+//! random pose) are met to 0.1 mm and 2° from a perturbed start, within the joint ranges and
+//! the Shadow hand's J1 ≤ J2; unreachable targets are reported; the residual's Jacobian
+//! matches finite differences; `fit` writes a grasp and never overwrites one unasked.
+
+use argmin::core::{Jacobian, Operator};
+use nalgebra::{Isometry3, Point3, Translation3, UnitQuaternion, Vector3};
+use rand::{RngExt, SeedableRng};
+use rand_chacha::ChaCha8Rng;
+use std::path::PathBuf;
+use tendongrasp::grasp::Scene;
+use tendongrasp::hand::{load_hand, HandModel, HandState};
+use tendongrasp::ik::{fit, FitOptions, FitProblem, IkError, Obstacle, Target};
+
+fn project() -> PathBuf {
+    PathBuf::from(env!("CARGO_MANIFEST_DIR"))
+}
+
+fn hand(file: &str) -> HandModel {
+    load_hand(&project().join("hands").join(file)).unwrap()
+}
+
+fn pad(model: &HandModel, name: &str) -> usize {
+    model.pads.iter().position(|p| p.name == name).unwrap()
+}
+
+/// A random pose inside the joint ranges, with the model's inequalities kept.
+fn random_qpos(model: &HandModel, rng: &mut ChaCha8Rng) -> Vec<f64> {
+    let mut q = model.reference_qpos();
+    for j in &model.joints {
+        if let Some([lo, hi]) = j.range {
+            q[j.qpos_address] = rng.random_range(lo..hi);
+        }
+    }
+    for &(a, b) in &model.joint_inequalities {
+        let (ia, ib) = (model.joints[a].qpos_address, model.joints[b].qpos_address);
+        q[ia] = q[ia].min(q[ib]);
+    }
+    q
+}
+
+/// The pads' world points and outward normals at a pose, as targets.
+fn targets_at(model: &HandModel, base: &Isometry3<f64>, q: &[f64], pads: &[usize]) -> Vec<Target> {
+    let mut state = HandState::new(model);
+    state.qpos.copy_from_slice(q);
+    state.forward(model);
+    pads.iter()
+        .map(|&p| {
+            let pad = &model.pads[p];
+            let b = pad.body;
+            Target {
+                pad: p,
+                point: (base * Point3::from(state.body_pos[b] + state.body_quat[b] * pad.position))
+                    .coords,
+                normal: base.rotation * (state.body_quat[b] * pad.normal),
+            }
+        })
+        .collect()
+}
+
+fn check_limits(model: &HandModel, q: &[f64]) {
+    for j in &model.joints {
+        if let Some([lo, hi]) = j.range {
+            let v = q[j.qpos_address];
+            assert!(
+                v >= lo - 1e-12 && v <= hi + 1e-12,
+                "{:?} = {v} outside [{lo}, {hi}]",
+                j.name
+            );
+        }
+    }
+    for &(a, b) in &model.joint_inequalities {
+        let (qa, qb) = (
+            q[model.joints[a].qpos_address],
+            q[model.joints[b].qpos_address],
+        );
+        assert!(
+            qa <= qb + 1e-12,
+            "{:?} = {qa} > {:?} = {qb}",
+            model.joints[a].name,
+            model.joints[b].name
+        );
+    }
+}
+
+#[test]
+fn reachable_targets_are_met_on_both_hands() {
+    let cases = [
+        (
+            "shadow_hand.xml",
+            ["th_distal_pad", "ff_distal_pad", "mf_distal_pad"],
+        ),
+        (
+            "human_hand.xml",
+            ["thumb_distal_pad", "index_distal_pad", "middle_distal_pad"],
+        ),
+    ];
+    let mut rng = ChaCha8Rng::seed_from_u64(6);
+    for (file, names) in cases {
+        let model = hand(file);
+        let pads: Vec<usize> = names.iter().map(|n| pad(&model, n)).collect();
+        let mut met = 0;
+        for trial in 0..6 {
+            let goal = random_qpos(&model, &mut rng);
+            let base = Isometry3::from_parts(
+                Translation3::new(0.1, -0.05, 0.2),
+                UnitQuaternion::from_euler_angles(0.3, -0.2, 0.5),
+            );
+            let targets = targets_at(&model, &base, &goal, &pads);
+            // Start: every joint moved by up to ±0.25 rad, the base by 1 cm and about 6°.
+            let mut start = goal.clone();
+            for j in &model.joints {
+                if let Some([lo, hi]) = j.range {
+                    let a = j.qpos_address;
+                    start[a] = (start[a] + rng.random_range(-0.25..0.25)).clamp(lo, hi);
+                }
+            }
+            let fixed_base = trial % 2 == 1;
+            let start_base = if fixed_base {
+                base
+            } else {
+                Isometry3::from_parts(
+                    Translation3::new(0.008, -0.006, 0.004),
+                    UnitQuaternion::from_euler_angles(0.06, 0.05, -0.07),
+                ) * base
+            };
+            let options = FitOptions {
+                fixed_base,
+                ..FitOptions::default()
+            };
+            match fit(&model, &targets, start_base, &start, None, &options) {
+                Ok(f) => {
+                    assert!(
+                        f.position_residual() < 1e-4 && f.normal_residual() < 2f64.to_radians()
+                    );
+                    check_limits(&model, &f.qpos);
+                    met += 1;
+                }
+                Err(IkError::Unreachable { fit, .. }) => check_limits(&model, &fit.qpos),
+                Err(e) => panic!("{file}: {e}"),
+            }
+        }
+        // Local minima exist (a redundant hand, hard joint limits): most starts must succeed.
+        assert!(met >= 5, "{file}: {met} of 6 fits met their targets");
+    }
+}
+
+#[test]
+fn unreachable_targets_are_reported_with_the_best_pose() {
+    let model = hand("shadow_hand.xml");
+    // Thumb and first finger 40 cm apart.
+    let targets = [
+        Target {
+            pad: pad(&model, "th_distal_pad"),
+            point: Vector3::new(-0.2, 0.1, 0.0),
+            normal: Vector3::x(),
+        },
+        Target {
+            pad: pad(&model, "ff_distal_pad"),
+            point: Vector3::new(0.2, 0.1, 0.0),
+            normal: -Vector3::x(),
+        },
+    ];
+    let q = model.reference_qpos();
+    match fit(
+        &model,
+        &targets,
+        Isometry3::identity(),
+        &q,
+        None,
+        &FitOptions::default(),
+    ) {
+        Err(IkError::Unreachable { reason, fit }) => {
+            assert!(reason.contains("mm from its target"), "{reason}");
+            assert!(fit.position_residual() > 0.1);
+            check_limits(&model, &fit.qpos);
+        }
+        other => panic!("expected unreachable, got {other:?}"),
+    }
+    assert!(matches!(
+        fit(
+            &model,
+            &[],
+            Isometry3::identity(),
+            &q,
+            None,
+            &FitOptions::default()
+        ),
+        Err(IkError::NoTargets)
+    ));
+}
+
+#[test]
+fn residual_jacobian_matches_finite_differences() {
+    let model = hand("shadow_hand.xml");
+    let scene = Scene::from_parts(
+        model.clone(),
+        project().join("hands/shadow_hand.xml"),
+        &project().join("objects/bottle.obj"),
+        1.0,
+        Isometry3::identity(),
+        Isometry3::identity(),
+    )
+    .unwrap();
+    let mut rng = ChaCha8Rng::seed_from_u64(3);
+    let goal = random_qpos(&model, &mut rng);
+    let pads = [pad(&model, "th_distal_pad"), pad(&model, "ff_distal_pad")];
+    let targets = targets_at(&model, &Isometry3::identity(), &goal, &pads);
+    // The hand placed over the bottle so that some geoms penetrate it.
+    let base = Isometry3::from_parts(
+        Translation3::new(-0.02, 0.02, -0.03),
+        UnitQuaternion::from_euler_angles(0.2, 0.1, 0.3),
+    );
+    let obstacle = Some(Obstacle {
+        shape: &scene.object,
+        pose: Isometry3::identity(),
+    });
+    let problem = FitProblem::new(
+        &model,
+        &targets,
+        obstacle,
+        base,
+        goal,
+        &FitOptions::default(),
+    );
+    let x = problem.start();
+    let r = problem.apply(&x).unwrap();
+    let j = problem.jacobian(&x).unwrap();
+    let penetrating = (6 * targets.len()..r.len()).filter(|&i| r[i] > 0.0).count();
+    assert!(penetrating > 0, "the test pose should penetrate the bottle");
+    let h = 1e-7;
+    for c in 0..x.len() {
+        let mut y = x.clone();
+        y[c] += h;
+        let r1 = problem.apply(&y).unwrap();
+        for row in 0..r.len() {
+            let fd = (r1[row] - r[row]) / h;
+            // Residuals are in millimetres: 1e-3 is a relative error of ~1e-6 here.
+            assert!(
+                (fd - j[(row, c)]).abs() < 1e-3 * j[(row, c)].abs().max(1.0),
+                "row {row} variable {c}: {fd} against {}",
+                j[(row, c)]
+            );
+        }
+    }
+}
+
+#[test]
+fn fit_command_writes_the_grasp_and_keeps_existing_files() {
+    let dir = std::env::temp_dir().join(format!("tendongrasp-fit-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let out = dir.join("pinch.json");
+    let _ = std::fs::remove_file(&out);
+    let fit = |extra: &[&str]| {
+        let p = project();
+        let mut args = vec![
+            "fit".to_string(),
+            "--hand".into(),
+            p.join("hands/shadow_hand.xml").display().to_string(),
+            "--object".into(),
+            p.join("objects/bottle.obj").display().to_string(),
+            "--targets".into(),
+            p.join("grasps/shadow_pinch_bottle.targets.json")
+                .display()
+                .to_string(),
+            "--out".into(),
+            out.display().to_string(),
+        ];
+        args.extend(extra.iter().map(|s| s.to_string()));
+        std::process::Command::new(env!("CARGO_BIN_EXE_tendongrasp"))
+            .args(&args)
+            .output()
+            .unwrap()
+    };
+    let first = fit(&[]);
+    assert!(
+        first.status.success(),
+        "{}",
+        String::from_utf8_lossy(&first.stderr)
+    );
+    let written: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(&out).unwrap()).unwrap();
+    let bundled: serde_json::Value = serde_json::from_str(
+        &std::fs::read_to_string(project().join("grasps/shadow_pinch_bottle.json")).unwrap(),
+    )
+    .unwrap();
+    // The same fit as the bundled grasp's (deterministic), its residual recorded.
+    for (name, v) in bundled["joints"].as_object().unwrap() {
+        let w = written["joints"][name].as_f64().unwrap();
+        assert!((w - v.as_f64().unwrap()).abs() < 1e-9, "{name}");
+    }
+    assert!(written["scores"]["ik_residual"].as_f64().unwrap() < 1e-4);
+    // A second run refuses to overwrite; --force does.
+    let second = fit(&[]);
+    assert!(!second.status.success());
+    assert!(String::from_utf8_lossy(&second.stderr).contains("--force"));
+    assert!(fit(&["--force"]).status.success());
+    // Unreachable targets: an error, nothing written.
+    let far = dir.join("far.json");
+    std::fs::write(
+        &far,
+        r#"{"targets": [{"pad": "ff_distal_pad", "point": [1.0, 0.1, 0.0], "normal": [-1, 0, 0]},
+                         {"pad": "th_distal_pad", "point": [-1.0, 0.1, 0.0], "normal": [1, 0, 0]}]}"#,
+    )
+    .unwrap();
+    let target = dir.join("far_grasp.json");
+    let out = std::process::Command::new(env!("CARGO_BIN_EXE_tendongrasp"))
+        .args([
+            "fit",
+            "--hand",
+            project().join("hands/shadow_hand.xml").to_str().unwrap(),
+            "--object",
+            project().join("objects/bottle.obj").to_str().unwrap(),
+            "--targets",
+            far.to_str().unwrap(),
+            "--out",
+            target.to_str().unwrap(),
+        ])
+        .output()
+        .unwrap();
+    let stderr = String::from_utf8_lossy(&out.stderr);
+    assert!(
+        !out.status.success() && stderr.contains("out of reach"),
+        "{stderr}"
+    );
+    assert!(!target.exists());
+    // An unknown pad is named.
+    std::fs::write(
+        &far,
+        r#"{"targets": [{"pad": "ff_nail", "point": [0, 0, 0]}]}"#,
+    )
+    .unwrap();
+    let out = std::process::Command::new(env!("CARGO_BIN_EXE_tendongrasp"))
+        .args([
+            "fit",
+            "--hand",
+            project().join("hands/shadow_hand.xml").to_str().unwrap(),
+            "--object",
+            project().join("objects/bottle.obj").to_str().unwrap(),
+            "--targets",
+            far.to_str().unwrap(),
+            "--out",
+            target.to_str().unwrap(),
+        ])
+        .output()
+        .unwrap();
+    let stderr = String::from_utf8_lossy(&out.stderr);
+    assert!(
+        stderr.contains("targets[0].pad") && stderr.contains("ff_nail"),
+        "{stderr}"
+    );
+}
