@@ -225,6 +225,9 @@ impl ObjectShape {
         pose: &Isometry3<f64>,
         prediction: f64,
     ) -> Option<SurfacePoint> {
+        if self.box_clearance(collider, pose) > prediction {
+            return None;
+        }
         let shape = collider.shape()?;
         let found = parry3d_f64::query::contact(
             pose,
@@ -255,6 +258,18 @@ impl ObjectShape {
             triangle: surface.triangle,
             distance,
         })
+    }
+
+    /// A lower bound of the gap between a collider at `pose` and the object: the distance from
+    /// the collider's origin to the object's bounding box, less the collider's bounding radius
+    /// (≤ 0 when they may touch).
+    fn box_clearance(&self, collider: &Collider, pose: &Isometry3<f64>) -> f64 {
+        let [lo, hi] = self.bounds;
+        let c = pose.translation.vector;
+        let outside = c.zip_zip_map(&lo.coords, &hi.coords, |c, l, h| {
+            (l - c).max(c - h).max(0.0)
+        });
+        outside.norm() - collider.bounding_radius()
     }
 
     /// How deep a collider at `pose` (collider frame → object frame) penetrates the object

@@ -1,0 +1,148 @@
+//! One IK fit (thumb + 2 fingers of the bundled Shadow hand, from a sampled start, against the
+//! bundled bottle) and one full `score` of the bundled pinch (contact detection from the
+//! geometry + Q over 12 task wrenches), per call. The baseline in the same run is the metric
+//! alone on the same grasp's problem (contacts given), so the ratio shows what detection and
+//! assembly add.
+
+use criterion::{criterion_group, criterion_main, Criterion};
+use nalgebra::{Isometry3, Point3, Translation3, UnitQuaternion};
+use rand::{RngExt, SeedableRng};
+use rand_chacha::ChaCha8Rng;
+use std::hint::black_box;
+use std::path::PathBuf;
+use tendongrasp::grasp::{detect_contacts, metric_problem, score, GraspFile, Scene};
+use tendongrasp::hand::HandState;
+use tendongrasp::ik::{fit, FitOptions, Obstacle, Target};
+use tendongrasp::metric::{direction_solver, evaluate_quality, Backend};
+use tendongrasp::task::{Preset, Task};
+
+fn project() -> PathBuf {
+    PathBuf::from(env!("CARGO_MANIFEST_DIR"))
+}
+
+fn pinch() -> (GraspFile, Scene) {
+    let path = project().join("grasps/shadow_pinch_bottle.json");
+    let mut grasp = GraspFile::read(&path).unwrap();
+    grasp.contacts = None;
+    let scene = Scene::load(&path, &grasp, None, None).unwrap();
+    (grasp, scene)
+}
+
+/// ±10 N along the force axes and ±0.5 N·m about the torque axes: 12 directions.
+fn twelve() -> Task {
+    Preset::Axes {
+        force: 10.0,
+        torque: Some(0.5),
+    }
+    .task("axes")
+    .unwrap()
+}
+
+fn scoring(c: &mut Criterion) {
+    let (grasp, scene) = pinch();
+    let settings = grasp.metric.unwrap_or_default();
+    let task = twelve();
+    assert_eq!(task.wrenches.len(), 12);
+    let mut group = c.benchmark_group("grasp/shadow_pinch");
+    group.bench_function("score_detect_and_12_directions", |b| {
+        b.iter(|| {
+            let contacts = detect_contacts(&scene, 1e-3);
+            black_box(
+                score(&scene, contacts, &settings, &task)
+                    .unwrap()
+                    .quality
+                    .quality,
+            )
+        })
+    });
+    let contacts = detect_contacts(&scene, 1e-3);
+    let problem = metric_problem(&scene, &contacts, &settings).unwrap();
+    let wrenches = tendongrasp::grasp::task_in_scene(&scene, &task);
+    group.bench_function("metric_only_12_directions", |b| {
+        b.iter(|| {
+            let mut solver = direction_solver(&problem, Backend::Auto).unwrap();
+            black_box(
+                evaluate_quality(solver.as_mut(), &wrenches)
+                    .unwrap()
+                    .quality,
+            )
+        })
+    });
+    group.finish();
+}
+
+fn fitting(c: &mut Criterion) {
+    let (_, scene) = pinch();
+    let model = &scene.hand;
+    let names = ["th_distal_pad", "ff_distal_pad", "mf_distal_pad"];
+    let pads: Vec<usize> = names
+        .iter()
+        .map(|n| model.pads.iter().position(|p| &p.name == n).unwrap())
+        .collect();
+    // Targets from the pinch's pose (reachable, touching the bottle), starts sampled around it.
+    let state = &scene.state;
+    let targets: Vec<Target> = pads
+        .iter()
+        .map(|&p| {
+            let pad = &model.pads[p];
+            let b = pad.body;
+            Target {
+                pad: p,
+                point: (scene.base_pose
+                    * Point3::from(state.body_pos[b] + state.body_quat[b] * pad.position))
+                .coords,
+                normal: scene.base_pose.rotation * (state.body_quat[b] * pad.normal),
+            }
+        })
+        .collect();
+    let mut rng = ChaCha8Rng::seed_from_u64(11);
+    let starts: Vec<(Isometry3<f64>, Vec<f64>)> = (0..16)
+        .map(|_| {
+            let mut q = state.qpos.clone();
+            for j in &model.joints {
+                if let Some([lo, hi]) = j.range {
+                    q[j.qpos_address] =
+                        (q[j.qpos_address] + rng.random_range(-0.2..0.2)).clamp(lo, hi);
+                }
+            }
+            let nudge = Isometry3::from_parts(
+                Translation3::new(
+                    rng.random_range(-0.005..0.005),
+                    rng.random_range(-0.005..0.005),
+                    rng.random_range(-0.005..0.005),
+                ),
+                UnitQuaternion::from_euler_angles(
+                    rng.random_range(-0.05..0.05),
+                    rng.random_range(-0.05..0.05),
+                    rng.random_range(-0.05..0.05),
+                ),
+            );
+            (nudge * scene.base_pose, q)
+        })
+        .collect();
+    let obstacle = Obstacle {
+        shape: &scene.object,
+        pose: scene.object_pose,
+    };
+    let options = FitOptions::default();
+    let met = starts
+        .iter()
+        .filter(|(b, q)| fit(model, &targets, *b, q, Some(obstacle), &options).is_ok())
+        .count();
+    eprintln!(
+        "IK: {met} of {} sampled starts meet the targets",
+        starts.len()
+    );
+    let mut k = 0;
+    c.bench_function("grasp/shadow_ik_fit_thumb_and_2_fingers", |b| {
+        b.iter(|| {
+            k = (k + 1) % starts.len();
+            let (base, q) = &starts[k];
+            black_box(fit(model, &targets, *base, q, Some(obstacle), &options).is_ok())
+        })
+    });
+    let _ = HandState::new(model);
+}
+
+criterion_group!(benches, scoring, fitting);
+criterion_main!(benches);
