@@ -270,3 +270,93 @@ fn every_pad_lies_on_its_bodys_collision_surface_facing_out() {
         }
     }
 }
+
+/// The index finger of the human hand at the posture of Valero-Cuevas, Zajac & Burgar (1998)
+/// (MCP 45°, PIP 45°, DIP 10°, no ab/adduction): the largest fingertip force along each
+/// direction of the distal phalanx's frame (a frictionless point contact at the tip pushing
+/// along it, 7 index muscles pulling up to their nominal maximal forces), against their nominal
+/// model's predictions (hand-data.md §2.3: palmar 17.3, distal 17.4, medial 15.0, lateral 27.2,
+/// dorsal 4.1 N). The flexor-driven directions agree within 25 %; dorsal is the weakest in both
+/// (ours is weaker still: the extensor mechanism here is reduced to fixed effective moment
+/// arms, not solved as their tendon network) and medial is lower here (8.6 N).
+#[test]
+fn human_index_fingertip_forces_match_the_1998_model() {
+    use nalgebra::{DMatrix, DVector, Vector6};
+    use tendongrasp::metric::{
+        direction_solver, evaluate_quality, Actuation, Backend, Contact, FrictionModel, Problem,
+        Transmission,
+    };
+    let model = load_mjcf(&bundled("human_hand.xml")).unwrap();
+    let mut state = HandState::new(&model);
+    for (joint, degrees) in [
+        ("index_mcp_flexion", 45.0f64),
+        ("index_pip_flexion", 45.0),
+        ("index_dip_flexion", 10.0),
+    ] {
+        state
+            .set_joint(&model, joint, degrees.to_radians())
+            .unwrap();
+    }
+    state.forward(&model);
+    let distal = model.body("index_distal").unwrap();
+    let tip = state.site_pos[site(&model, "index_tip")];
+    let mut rows = [Vec::new(), Vec::new(), Vec::new()];
+    state.point_jacobian(&model, distal, &tip, &mut rows);
+    let (nv, nu) = (model.nv, model.actuators.len());
+    let jacobian = DMatrix::from_fn(3, nv, |r, c| rows[r][c]);
+    // Muscle a at activation e ∈ [0, 1] pulls with force −e F0 (MuJoCo's sign).
+    let mut matrix = DMatrix::zeros(nv, nu);
+    let mut moment = vec![0.0; nv];
+    for a in 0..nu {
+        state.actuator_moment(&model, a, &mut moment);
+        let [lo, _] = model.actuators[a].force_limits().unwrap();
+        for d in 0..nv {
+            matrix[(d, a)] = moment[d] * lo;
+        }
+    }
+    let frame = state.body_quat[distal];
+    let force = |local: Vector3<f64>| {
+        let d = frame * local;
+        let problem = Problem::new(
+            vec![Contact::point(tip, d, 0.0)],
+            tip,
+            FrictionModel::Pyramid { sides: 4 },
+            Some(Transmission {
+                jacobian: jacobian.clone(),
+                actuation: Actuation {
+                    matrix: matrix.clone(),
+                    lower: DVector::zeros(nu),
+                    upper: DVector::from_element(nu, 1.0),
+                },
+            }),
+        )
+        .unwrap();
+        let mut solver = direction_solver(&problem, Backend::Auto).unwrap();
+        let q = evaluate_quality(
+            solver.as_mut(),
+            &[Vector6::new(d.x, d.y, d.z, 0.0, 0.0, 0.0)],
+        )
+        .unwrap();
+        q.directions[0].solution.alpha.unwrap()
+    };
+    // Distal-phalanx frame: z distal, −y palmar, +x radial (lateral for the index finger).
+    let palmar = force(-Vector3::y());
+    let dorsal = force(Vector3::y());
+    let distal_force = force(Vector3::z());
+    let lateral = force(Vector3::x());
+    let medial = force(-Vector3::x());
+    for (name, got, want) in [
+        ("palmar", palmar, 17.3),
+        ("distal", distal_force, 17.4),
+        ("lateral", lateral, 27.2),
+    ] {
+        assert!(
+            (got / want - 1.0).abs() < 0.25,
+            "{name}: {got:.2} N against 1998's {want} N"
+        );
+    }
+    assert!(
+        dorsal < palmar.min(distal_force).min(lateral).min(medial),
+        "dorsal {dorsal} is the weakest"
+    );
+}
