@@ -304,25 +304,26 @@ fn fit_command_writes_the_grasp_and_keeps_existing_files() {
     )
     .unwrap();
     let target = dir.join("far_grasp.json");
-    let out = std::process::Command::new(env!("CARGO_BIN_EXE_tendongrasp"))
-        .args([
-            "fit",
-            "--hand",
-            project().join("hands/shadow_hand.xml").to_str().unwrap(),
-            "--object",
-            project().join("objects/bottle.obj").to_str().unwrap(),
-            "--targets",
-            far.to_str().unwrap(),
-            "--out",
-            target.to_str().unwrap(),
-        ])
-        .output()
-        .unwrap();
-    let stderr = String::from_utf8_lossy(&out.stderr);
-    assert!(
-        !out.status.success() && stderr.contains("out of reach"),
-        "{stderr}"
-    );
+    let fit_far = || {
+        let out = std::process::Command::new(env!("CARGO_BIN_EXE_tendongrasp"))
+            .args([
+                "fit",
+                "--hand",
+                project().join("hands/shadow_hand.xml").to_str().unwrap(),
+                "--object",
+                project().join("objects/bottle.obj").to_str().unwrap(),
+                "--targets",
+                far.to_str().unwrap(),
+                "--out",
+                target.to_str().unwrap(),
+            ])
+            .output()
+            .unwrap();
+        assert!(!out.status.success());
+        String::from_utf8_lossy(&out.stderr).to_string()
+    };
+    let stderr = fit_far();
+    assert!(stderr.contains("out of reach"), "{stderr}");
     assert!(!target.exists());
     // An unknown pad is named.
     std::fs::write(
@@ -330,21 +331,7 @@ fn fit_command_writes_the_grasp_and_keeps_existing_files() {
         r#"{"targets": [{"pad": "ff_nail", "point": [0, 0, 0]}]}"#,
     )
     .unwrap();
-    let out = std::process::Command::new(env!("CARGO_BIN_EXE_tendongrasp"))
-        .args([
-            "fit",
-            "--hand",
-            project().join("hands/shadow_hand.xml").to_str().unwrap(),
-            "--object",
-            project().join("objects/bottle.obj").to_str().unwrap(),
-            "--targets",
-            far.to_str().unwrap(),
-            "--out",
-            target.to_str().unwrap(),
-        ])
-        .output()
-        .unwrap();
-    let stderr = String::from_utf8_lossy(&out.stderr);
+    let stderr = fit_far();
     assert!(
         stderr.contains("targets[0].pad") && stderr.contains("ff_nail"),
         "{stderr}"

@@ -1,21 +1,18 @@
 //! `tendongrasp forces --grasp G.json [--plot forces.svg]`.
 
-use super::score::load;
+use super::score::GraspInput;
 use anyhow::Context;
 use clap::Args;
 use serde_json::json;
 use std::path::PathBuf;
-use tendongrasp::grasp::{
-    abstract_problem, extreme_forces, metric_problem, DEFAULT_CONTACT_TOLERANCE, FORCE_AXES,
-};
+use tendongrasp::grasp::{abstract_problem, extreme_forces, metric_problem, FORCE_AXES};
 use tendongrasp::metric::Quality;
 use tendongrasp::report::{bar_chart_svg, BarSeries};
 
 #[derive(Debug, Args)]
 pub struct ForcesArgs {
-    /// The grasp file (JSON).
-    #[arg(long)]
-    grasp: PathBuf,
+    #[command(flatten)]
+    input: GraspInput,
     /// Write an SVG bar chart of the forces here.
     #[arg(long)]
     plot: Option<PathBuf>,
@@ -25,15 +22,6 @@ pub struct ForcesArgs {
     /// The abstract model's largest normal force per contact (N; the paper's 13.94 N).
     #[arg(long, default_value_t = 13.94)]
     normal_force: f64,
-    /// Use this hand file instead of the grasp's.
-    #[arg(long)]
-    hand: Option<PathBuf>,
-    /// Use this object file instead of the grasp's.
-    #[arg(long)]
-    object: Option<PathBuf>,
-    /// Contact detection tolerance (m).
-    #[arg(long, default_value_t = DEFAULT_CONTACT_TOLERANCE)]
-    tolerance: f64,
     /// Print JSON.
     #[arg(long)]
     json: bool,
@@ -52,21 +40,16 @@ pub fn run(args: ForcesArgs) -> anyhow::Result<()> {
             anyhow::bail!("{} exists: pass --force to overwrite it", plot.display());
         }
     }
-    let (grasp, scene, contacts) = load(
-        &args.grasp,
-        args.hand.as_deref(),
-        args.object.as_deref(),
-        args.tolerance,
-    )?;
+    let (grasp, scene, contacts) = args.input.load()?;
+    let path = &args.input.grasp;
     if contacts.is_empty() {
         anyhow::bail!(
-            "{}: the hand does not touch the object: no contacts within {} m",
-            args.grasp.display(),
-            args.tolerance
+            "{}: the hand does not touch the object: no contacts within the tolerance (--tolerance)",
+            path.display()
         );
     }
     let settings = grasp.metric.unwrap_or_default();
-    let context = || args.grasp.display().to_string();
+    let context = || path.display().to_string();
     let hand = extreme_forces(
         &scene,
         &metric_problem(&scene, &contacts, &settings).with_context(context)?,
@@ -94,7 +77,7 @@ pub fn run(args: ForcesArgs) -> anyhow::Result<()> {
     } else {
         println!(
             "{}: extreme forces along the object's axes (N), {} contacts, μ = {}",
-            args.grasp.display(),
+            path.display(),
             contacts.len(),
             settings.friction
         );
@@ -114,7 +97,7 @@ pub fn run(args: ForcesArgs) -> anyhow::Result<()> {
             .map(|s| s.to_string_lossy().to_string())
             .unwrap_or_default();
         let svg = bar_chart_svg(
-            &format!("Extreme forces of {}", args.grasp.display()),
+            &format!("Extreme forces of {}", path.display()),
             "force (N)",
             &labels,
             &[

@@ -12,15 +12,13 @@ use tendongrasp::grasp::{
 };
 use tendongrasp::task::Task;
 
+/// The posed grasp a command reads: the grasp file, optional replacements of its hand and
+/// object, and the contact detection tolerance (shared by `score` and `forces`).
 #[derive(Debug, Args)]
-pub struct ScoreArgs {
+pub struct GraspInput {
     /// The grasp file (JSON).
     #[arg(long)]
-    grasp: PathBuf,
-    /// The task: a TOML file or a preset (support, push_down, axes, sphere); default: the grasp
-    /// file's `task`.
-    #[arg(long)]
-    task: Option<String>,
+    pub grasp: PathBuf,
     /// Use this hand file instead of the grasp's.
     #[arg(long)]
     hand: Option<PathBuf>,
@@ -30,31 +28,39 @@ pub struct ScoreArgs {
     /// Contact detection tolerance (m): geoms this close to the object touch it.
     #[arg(long, default_value_t = DEFAULT_CONTACT_TOLERANCE)]
     tolerance: f64,
+}
+
+impl GraspInput {
+    /// The grasp file, its scene and its contacts (explicit or detected).
+    pub fn load(&self) -> anyhow::Result<(GraspFile, Scene, Vec<SceneContact>)> {
+        let path = &self.grasp;
+        if !(self.tolerance.is_finite() && self.tolerance >= 0.0) {
+            anyhow::bail!("--tolerance must be a distance ≥ 0 (metres)");
+        }
+        let grasp = GraspFile::read(path)?;
+        let scene = Scene::load(path, &grasp, self.hand.as_deref(), self.object.as_deref())?;
+        let contacts = match &grasp.contacts {
+            Some(specs) => explicit_contacts(&scene, specs).map_err(|e| e.in_file(path))?,
+            None => detect_contacts(&scene, self.tolerance),
+        };
+        for w in &scene.warnings {
+            eprintln!("warning: {}: {w}", path.display());
+        }
+        Ok((grasp, scene, contacts))
+    }
+}
+
+#[derive(Debug, Args)]
+pub struct ScoreArgs {
+    #[command(flatten)]
+    input: GraspInput,
+    /// The task: a TOML file or a preset (support, push_down, axes, sphere); default: the grasp
+    /// file's `task`.
+    #[arg(long)]
+    task: Option<String>,
     /// Print JSON (the `solve` result plus `contacts` and `penetration`).
     #[arg(long)]
     json: bool,
-}
-
-/// The grasp file, its scene and its contacts (explicit or detected), shared with `forces`.
-pub fn load(
-    path: &Path,
-    hand: Option<&Path>,
-    object: Option<&Path>,
-    tolerance: f64,
-) -> anyhow::Result<(GraspFile, Scene, Vec<SceneContact>)> {
-    if !(tolerance.is_finite() && tolerance >= 0.0) {
-        anyhow::bail!("--tolerance must be a distance ≥ 0 (metres)");
-    }
-    let grasp = GraspFile::read(path)?;
-    let scene = Scene::load(path, &grasp, hand, object)?;
-    let contacts = match &grasp.contacts {
-        Some(specs) => explicit_contacts(&scene, specs).map_err(|e| e.in_file(path))?,
-        None => detect_contacts(&scene, tolerance),
-    };
-    for w in &scene.warnings {
-        eprintln!("warning: {}: {w}", path.display());
-    }
-    Ok((grasp, scene, contacts))
 }
 
 /// A contact as JSON.
@@ -70,16 +76,12 @@ pub fn contact_json(scene: &Scene, c: &SceneContact) -> Value {
 }
 
 pub fn run(args: ScoreArgs) -> anyhow::Result<()> {
-    let (grasp, scene, contacts) = load(
-        &args.grasp,
-        args.hand.as_deref(),
-        args.object.as_deref(),
-        args.tolerance,
-    )?;
+    let (grasp, scene, contacts) = args.input.load()?;
+    let path = &args.input.grasp;
     let task_spec = match (&args.task, &grasp.task) {
         (Some(t), _) => t.clone(),
         (None, Some(t)) => {
-            let resolved = resolve(&args.grasp, t);
+            let resolved = resolve(path, t);
             if resolved.is_file() {
                 resolved.display().to_string()
             } else {
@@ -88,13 +90,13 @@ pub fn run(args: ScoreArgs) -> anyhow::Result<()> {
         }
         (None, None) => anyhow::bail!(
             "{}: no task: pass --task FILE.toml or a preset, or set `task` in the grasp file",
-            args.grasp.display()
+            path.display()
         ),
     };
     let task = Task::load(&task_spec)?;
     let settings = grasp.metric.unwrap_or_default();
-    let result = score(&scene, contacts, &settings, &task)
-        .with_context(|| args.grasp.display().to_string())?;
+    let result =
+        score(&scene, contacts, &settings, &task).with_context(|| path.display().to_string())?;
     let ik_residual = grasp
         .scores
         .as_ref()
@@ -111,7 +113,7 @@ pub fn run(args: ScoreArgs) -> anyhow::Result<()> {
         v["ik_residual"] = json!(ik_residual);
         println!("{}", serde_json::to_string_pretty(&v)?);
     } else {
-        print!("{}", report(&args.grasp, &scene, &result, ik_residual));
+        print!("{}", report(path, &scene, &result, ik_residual));
     }
     Ok(())
 }

@@ -130,16 +130,41 @@ impl HandState {
     }
 
     /// Calls `column(dof, ∂p/∂q̇_dof)` for every degree of freedom on the chain from `body` to
-    /// the root, for the world point `p` fixed to `body`. A hinge contributes `ω × (p − a)` with
-    /// `ω` its world axis and `a` its anchor, a slide its world axis, a ball `e_k × (p − a)`
-    /// for the body frame's axes `e_k`, a free joint the world axes (translation) and its body
-    /// frame's axes `× (p − x)` (rotation).
+    /// the root, for the world point `p` fixed to `body` (see [`HandState::for_each_twist`]).
     pub fn for_each_jacobian_column(
         &self,
         model: &HandModel,
         body: usize,
         p: &Vector3<f64>,
         mut column: impl FnMut(usize, Vector3<f64>),
+    ) {
+        self.for_each_twist(model, body, p, |dof, _, v| column(dof, v));
+    }
+
+    /// Calls `column(dof, ∂ω/∂q̇_dof)` for every degree of freedom on the chain from `body` to
+    /// the root: the body's angular velocity per unit joint velocity (zero for slides and a free
+    /// joint's translations).
+    pub fn for_each_angular_column(
+        &self,
+        model: &HandModel,
+        body: usize,
+        mut column: impl FnMut(usize, Vector3<f64>),
+    ) {
+        self.for_each_twist(model, body, &Vector3::zeros(), |dof, w, _| column(dof, w));
+    }
+
+    /// Calls `twist(dof, ω, v)` for every degree of freedom on the chain from `body` to the
+    /// root: the body's angular velocity `ω` and the velocity `v` of the world point `p` fixed
+    /// to it, per unit velocity of that degree of freedom. A hinge gives `ω = u` (its world
+    /// axis) and `v = u × (p − a)` (`a` its anchor), a slide `ω = 0`, `v = u`, a ball
+    /// `ω = e_k`, `v = e_k × (p − a)` for the body frame's axes `e_k`, a free joint `ω = 0`,
+    /// `v` = the world axes (translation) and `ω = e_k`, `v = e_k × (p − x)` (rotation).
+    fn for_each_twist(
+        &self,
+        model: &HandModel,
+        body: usize,
+        p: &Vector3<f64>,
+        mut twist: impl FnMut(usize, Vector3<f64>, Vector3<f64>),
     ) {
         let mut b = Some(body);
         while let Some(id) = b {
@@ -148,52 +173,22 @@ impl HandState {
                 let d = joint.dof_address;
                 let lever = p - self.joint_anchor[j];
                 let frame = self.body_quat[id];
+                let axis = |k: usize| frame * Vector3::ith(k, 1.0);
                 match joint.kind {
-                    JointKind::Hinge => column(d, self.joint_axis[j].cross(&lever)),
-                    JointKind::Slide => column(d, self.joint_axis[j]),
+                    JointKind::Hinge => {
+                        let u = self.joint_axis[j];
+                        twist(d, u, u.cross(&lever));
+                    }
+                    JointKind::Slide => twist(d, Vector3::zeros(), self.joint_axis[j]),
                     JointKind::Ball => {
                         for k in 0..3 {
-                            column(d + k, (frame * Vector3::ith(k, 1.0)).cross(&lever));
+                            twist(d + k, axis(k), axis(k).cross(&lever));
                         }
                     }
                     JointKind::Free => {
                         for k in 0..3 {
-                            column(d + k, Vector3::ith(k, 1.0));
-                            column(d + 3 + k, (frame * Vector3::ith(k, 1.0)).cross(&lever));
-                        }
-                    }
-                }
-            }
-            b = model.bodies[id].parent;
-        }
-    }
-
-    /// Calls `column(dof, ∂ω/∂q̇_dof)` for every rotational degree of freedom on the chain from
-    /// `body` to the root: the body's angular velocity per unit joint velocity (a hinge's
-    /// world axis; a ball's or free joint's body-frame axes; slides contribute nothing).
-    pub fn for_each_angular_column(
-        &self,
-        model: &HandModel,
-        body: usize,
-        mut column: impl FnMut(usize, Vector3<f64>),
-    ) {
-        let mut b = Some(body);
-        while let Some(id) = b {
-            for &j in &model.bodies[id].joints {
-                let joint = &model.joints[j];
-                let d = joint.dof_address;
-                let frame = self.body_quat[id];
-                match joint.kind {
-                    JointKind::Hinge => column(d, self.joint_axis[j]),
-                    JointKind::Slide => {}
-                    JointKind::Ball => {
-                        for k in 0..3 {
-                            column(d + k, frame * Vector3::ith(k, 1.0));
-                        }
-                    }
-                    JointKind::Free => {
-                        for k in 0..3 {
-                            column(d + 3 + k, frame * Vector3::ith(k, 1.0));
+                            twist(d + k, Vector3::zeros(), Vector3::ith(k, 1.0));
+                            twist(d + 3 + k, axis(k), axis(k).cross(&lever));
                         }
                     }
                 }
