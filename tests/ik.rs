@@ -140,8 +140,8 @@ fn reachable_targets_are_met_on_both_hands() {
                 Err(e) => panic!("{file}: {e}"),
             }
         }
-        // Local minima exist (a redundant hand, hard joint limits): most starts must succeed.
-        assert!(met >= 5, "{file}: {met} of 6 fits met their targets");
+        // Every fit from a start near the pose that made the targets meets them.
+        assert!(met == 6, "{file}: {met} of 6 fits met their targets");
     }
 }
 
