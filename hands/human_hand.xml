@@ -23,6 +23,11 @@
   and the terminal slip (DIP -1.50 mm); each of them sends half its tension to each slip, the
   nominal model's 50 % central-band share applied to all four, so each gets -1.375 mm at the
   PIP and -0.75 mm at the DIP. The flat-net equilibrium of the rhombus is not solved.
+
+  The thumb's extensor mechanism at the MP (§3) is reduced the same way [E]: ADD and APB, which
+  the source lets act at the IP through the hood over EPL, get IP moment arms equal to EPL's
+  (-5.2 mm) times the projection of their slips onto EPL (cos 35° for ADD's oblique head; half of
+  APB's tension in its medial slip, cos 30°).
 -->
 <mujoco model="human_hand">
   <compiler angle="degree" autolimits="true"/>
@@ -175,10 +180,12 @@
   <tendon>
     <!-- thumb_FPB: §3.1 [V] key-pinch moment arms (CMC flex, CMC abd, MP flex, MP abd, IP); §3.2 [D] F0 23.4 -->
     <fixed name="thumb_FPB"><joint joint="thumb_cmc_flexion" coef="-0.0135"/><joint joint="thumb_cmc_abduction" coef="-0.0105"/><joint joint="thumb_mp_flexion" coef="-0.0053"/><joint joint="thumb_mp_abduction" coef="-0.0087"/></fixed>
-    <!-- thumb_ADD: §3.1 [V] key-pinch moment arms (CMC flex, CMC abd, MP flex, MP abd, IP); §3.2 [D] F0 141.6 -->
-    <fixed name="thumb_ADD"><joint joint="thumb_cmc_flexion" coef="-0.032"/><joint joint="thumb_cmc_abduction" coef="0.0188"/><joint joint="thumb_mp_flexion" coef="-0.0049"/><joint joint="thumb_mp_abduction" coef="0.005"/></fixed>
-    <!-- thumb_APB: §3.1 [V] key-pinch moment arms (CMC flex, CMC abd, MP flex, MP abd, IP); §3.2 [D] F0 24.1 -->
-    <fixed name="thumb_APB"><joint joint="thumb_cmc_flexion" coef="-0.00393"/><joint joint="thumb_cmc_abduction" coef="-0.0165"/><joint joint="thumb_mp_flexion" coef="-0.0007"/><joint joint="thumb_mp_abduction" coef="-0.0111"/></fixed>
+    <!-- thumb_ADD: §3.1 [V] key-pinch moment arms (CMC flex, CMC abd, MP flex, MP abd, IP); §3.2 [D] F0 141.6;
+         IP through the extensor hood [E]: the oblique head's projection onto EPL (α = 35°, §3) at EPL's IP moment arm, -5.2 cos 35° = -4.26 mm -->
+    <fixed name="thumb_ADD"><joint joint="thumb_cmc_flexion" coef="-0.032"/><joint joint="thumb_cmc_abduction" coef="0.0188"/><joint joint="thumb_mp_flexion" coef="-0.0049"/><joint joint="thumb_mp_abduction" coef="0.005"/><joint joint="thumb_ip_flexion" coef="0.00426"/></fixed>
+    <!-- thumb_APB: §3.1 [V] key-pinch moment arms (CMC flex, CMC abd, MP flex, MP abd, IP); §3.2 [D] F0 24.1;
+         IP through the extensor hood [E]: half its tension in the medial slip, projected onto EPL (γ = 30°, §3), -5.2 cos 30° / 2 = -2.25 mm -->
+    <fixed name="thumb_APB"><joint joint="thumb_cmc_flexion" coef="-0.00393"/><joint joint="thumb_cmc_abduction" coef="-0.0165"/><joint joint="thumb_mp_flexion" coef="-0.0007"/><joint joint="thumb_mp_abduction" coef="-0.0111"/><joint joint="thumb_ip_flexion" coef="0.00225"/></fixed>
     <!-- thumb_OPP: §3.1 [V] key-pinch moment arms (CMC flex, CMC abd, MP flex, MP abd, IP); §3.2 [D] F0 36.1 -->
     <fixed name="thumb_OPP"><joint joint="thumb_cmc_flexion" coef="-0.0129"/><joint joint="thumb_cmc_abduction" coef="-0.0048"/></fixed>
     <!-- thumb_FPL: §3.1 [V] key-pinch moment arms (CMC flex, CMC abd, MP flex, MP abd, IP); §3.2 [D] F0 73.6 -->
@@ -219,8 +226,8 @@
   <actuator>
     <!-- Muscles pull only: tension 0 … F0 (MuJoCo muscle force −F0 … 0); lengthrange from the joint ranges -->
     <muscle name="thumb_FPB" tendon="thumb_FPB" force="23.4" lengthrange="-0.025164 0.020667"/>
-    <muscle name="thumb_ADD" tendon="thumb_ADD" force="141.6" lengthrange="-0.039507 0.041793"/>
-    <muscle name="thumb_APB" tendon="thumb_APB" force="24.1" lengthrange="-0.019394 0.014381"/>
+    <muscle name="thumb_ADD" tendon="thumb_ADD" force="141.6" lengthrange="-0.041366 0.047369"/>
+    <muscle name="thumb_APB" tendon="thumb_APB" force="24.1" lengthrange="-0.020376 0.017326"/>
     <muscle name="thumb_OPP" tendon="thumb_OPP" force="36.1" lengthrange="-0.013809 0.011424"/>
     <muscle name="thumb_FPL" tendon="thumb_FPL" force="73.6" lengthrange="-0.030371 0.021235"/>
     <muscle name="thumb_EPB" tendon="thumb_EPB" force="16.6" lengthrange="-0.017965 0.018860"/>

@@ -271,83 +271,92 @@ fn every_pad_lies_on_its_bodys_collision_surface_facing_out() {
     }
 }
 
-/// The index finger of the human hand at the posture of Valero-Cuevas, Zajac & Burgar (1998)
-/// (MCP 45°, PIP 45°, DIP 10°, no ab/adduction): the largest fingertip force along each
-/// direction of the distal phalanx's frame (a frictionless point contact at the tip pushing
-/// along it, 7 index muscles pulling up to their nominal maximal forces), against their nominal
-/// model's predictions (hand-data.md §2.3: palmar 17.3, distal 17.4, medial 15.0, lateral 27.2,
-/// dorsal 4.1 N). The flexor-driven directions agree within 25 %; dorsal is the weakest in both
-/// (ours is weaker still: the extensor mechanism here is reduced to fixed effective moment
-/// arms, not solved as their tendon network) and medial is lower here (8.6 N).
-#[test]
-fn human_index_fingertip_forces_match_the_1998_model() {
+/// The largest force a fingertip can apply along `local` (a direction in the frame of `body`)
+/// at `posture` (degrees by joint): a frictionless point contact at site `tip` pushing along
+/// it, every muscle pulling up to its maximal force.
+fn tip_force(
+    model: &HandModel,
+    posture: &[(&str, f64)],
+    body: &str,
+    tip: &str,
+    local: Vector3<f64>,
+) -> f64 {
     use nalgebra::{DMatrix, DVector, Vector6};
     use tendongrasp::metric::{
         direction_solver, evaluate_quality, Actuation, Backend, Contact, FrictionModel, Problem,
         Transmission,
     };
-    let model = load_mjcf(&bundled("human_hand.xml")).unwrap();
-    let mut state = HandState::new(&model);
-    for (joint, degrees) in [
-        ("index_mcp_flexion", 45.0f64),
-        ("index_pip_flexion", 45.0),
-        ("index_dip_flexion", 10.0),
-    ] {
-        state
-            .set_joint(&model, joint, degrees.to_radians())
-            .unwrap();
+    let mut state = HandState::new(model);
+    for (joint, degrees) in posture {
+        state.set_joint(model, joint, degrees.to_radians()).unwrap();
     }
-    state.forward(&model);
-    let distal = model.body("index_distal").unwrap();
-    let tip = state.site_pos[site(&model, "index_tip")];
+    state.forward(model);
+    let b = model.body(body).unwrap();
+    let p = state.site_pos[site(model, tip)];
     let mut rows = [Vec::new(), Vec::new(), Vec::new()];
-    state.point_jacobian(&model, distal, &tip, &mut rows);
+    state.point_jacobian(model, b, &p, &mut rows);
     let (nv, nu) = (model.nv, model.actuators.len());
-    let jacobian = DMatrix::from_fn(3, nv, |r, c| rows[r][c]);
     // Muscle a at activation e ∈ [0, 1] pulls with force −e F0 (MuJoCo's sign).
     let mut matrix = DMatrix::zeros(nv, nu);
     let mut moment = vec![0.0; nv];
     for a in 0..nu {
-        state.actuator_moment(&model, a, &mut moment);
+        state.actuator_moment(model, a, &mut moment);
         let [lo, _] = model.actuators[a].force_limits().unwrap();
         for d in 0..nv {
             matrix[(d, a)] = moment[d] * lo;
         }
     }
-    let frame = state.body_quat[distal];
-    let force = |local: Vector3<f64>| {
-        let d = frame * local;
-        let problem = Problem::new(
-            vec![Contact::point(tip, d, 0.0)],
-            tip,
-            FrictionModel::Pyramid { sides: 4 },
-            Some(Transmission {
-                jacobian: jacobian.clone(),
-                actuation: Actuation {
-                    matrix: matrix.clone(),
-                    lower: DVector::zeros(nu),
-                    upper: DVector::from_element(nu, 1.0),
-                },
-            }),
-        )
-        .unwrap();
-        let mut solver = direction_solver(&problem, Backend::Auto).unwrap();
-        let q = evaluate_quality(
-            solver.as_mut(),
-            &[Vector6::new(d.x, d.y, d.z, 0.0, 0.0, 0.0)],
-        )
-        .unwrap();
-        q.directions[0].solution.alpha.unwrap()
-    };
+    let d = state.body_quat[b] * local;
+    let problem = Problem::new(
+        vec![Contact::point(p, d, 0.0)],
+        p,
+        FrictionModel::Pyramid { sides: 4 },
+        Some(Transmission {
+            jacobian: DMatrix::from_fn(3, nv, |r, c| rows[r][c]),
+            actuation: Actuation {
+                matrix,
+                lower: DVector::zeros(nu),
+                upper: DVector::from_element(nu, 1.0),
+            },
+        }),
+    )
+    .unwrap();
+    let mut solver = direction_solver(&problem, Backend::Auto).unwrap();
+    let q = evaluate_quality(
+        solver.as_mut(),
+        &[Vector6::new(d.x, d.y, d.z, 0.0, 0.0, 0.0)],
+    )
+    .unwrap();
+    q.directions[0].solution.alpha.unwrap()
+}
+
+/// The index finger of the human hand at the posture of Valero-Cuevas, Zajac & Burgar (1998)
+/// (MCP 45°, PIP 45°, DIP 10°, no ab/adduction): the largest fingertip force along each
+/// direction of the distal phalanx's frame, against their nominal model's predictions
+/// (hand-data.md §2.3: palmar 17.3, distal 17.4, medial 15.0, lateral 27.2, dorsal 4.1 N). The
+/// flexor-driven directions agree within 25 %; dorsal is the weakest in both (ours is weaker
+/// still: the extensor mechanism here is reduced to fixed effective moment arms, not solved as
+/// their tendon network) and medial is lower here (8.6 N).
+#[test]
+fn human_index_fingertip_forces_match_the_1998_model() {
+    let model = load_mjcf(&bundled("human_hand.xml")).unwrap();
+    let posture = [
+        ("index_mcp_flexion", 45.0),
+        ("index_pip_flexion", 45.0),
+        ("index_dip_flexion", 10.0),
+    ];
     // Distal-phalanx frame: z distal, −y palmar, +x radial (lateral for the index finger).
-    let palmar = force(-Vector3::y());
-    let dorsal = force(Vector3::y());
-    let distal_force = force(Vector3::z());
-    let lateral = force(Vector3::x());
-    let medial = force(-Vector3::x());
+    let force = |d: Vector3<f64>| tip_force(&model, &posture, "index_distal", "index_tip", d);
+    let (palmar, dorsal, distal, lateral, medial) = (
+        force(-Vector3::y()),
+        force(Vector3::y()),
+        force(Vector3::z()),
+        force(Vector3::x()),
+        force(-Vector3::x()),
+    );
     for (name, got, want) in [
         ("palmar", palmar, 17.3),
-        ("distal", distal_force, 17.4),
+        ("distal", distal, 17.4),
         ("lateral", lateral, 27.2),
     ] {
         assert!(
@@ -356,7 +365,33 @@ fn human_index_fingertip_forces_match_the_1998_model() {
         );
     }
     assert!(
-        dorsal < palmar.min(distal_force).min(lateral).min(medial),
+        dorsal < palmar.min(distal).min(lateral).min(medial),
         "dorsal {dorsal} is the weakest"
+    );
+}
+
+/// The thumb at the key-pinch posture of Valero-Cuevas et al. 2003 (hand-data.md §3.2: CMC
+/// flexion 30°, MP 17°, IP 23°): with ADD and APB acting at the IP through the extensor hood
+/// (the file's reduction), it pushes distally (56 N; the source measured 65 ± 28 N and its model
+/// predicted ~3.5× less) and a little palmarly; without the hood's IP action it could push
+/// nowhere. It still cannot press its pad: the tabulated MP flexion moment arms are too small
+/// against the CMC's for the torques a pad force needs (a limitation of the data's 5-axis
+/// description that the source itself reports).
+#[test]
+fn human_thumb_pushes_distally_at_the_key_posture() {
+    let model = load_mjcf(&bundled("human_hand.xml")).unwrap();
+    let posture = [
+        ("thumb_cmc_flexion", 30.0),
+        ("thumb_mp_flexion", 17.0),
+        ("thumb_ip_flexion", 23.0),
+    ];
+    // Thumb distal frame: z distal, −x the pad (flexion side), −y palmar.
+    let force = |d: Vector3<f64>| tip_force(&model, &posture, "thumb_distal", "thumb_tip", d);
+    let distal = force(Vector3::z());
+    assert!(distal > 40.0 && distal < 80.0, "distal {distal}");
+    assert!(force(-Vector3::y()) > 1.0);
+    assert!(
+        force(-Vector3::x()) < 1e-9,
+        "the pad: see the test's comment"
     );
 }
