@@ -237,8 +237,15 @@ pub fn score(
     let wrenches = task_in_scene(scene, task);
     let mut solver = direction_solver(&problem, Backend::Auto)?;
     let quality = evaluate_quality(solver.as_mut(), &wrenches)?;
+    // Every geom that penetrates the object is a detected contact, with its depth; explicit
+    // contacts say nothing of the geometry, which is then measured.
+    let penetration = if contacts.iter().all(|c| c.geom.is_some()) {
+        contacts.iter().map(|c| c.depth).fold(0.0, f64::max)
+    } else {
+        super::contacts::max_penetration(scene)
+    };
     Ok(Score {
-        penetration: super::contacts::max_penetration(scene),
+        penetration,
         contacts,
         problem,
         wrenches,
