@@ -130,7 +130,9 @@ impl HandState {
     }
 
     /// Calls `column(dof, ∂p/∂q̇_dof)` for every degree of freedom on the chain from `body` to
-    /// the root, for the world point `p` fixed to `body` (see [`HandState::for_each_twist`]).
+    /// the root, for the world point `p` fixed to `body`: a hinge gives `u × (p − a)` (`u` its
+    /// world axis, `a` its anchor), a slide `u`, a ball `e_k × (p − a)` for the body frame's
+    /// axes `e_k`, a free joint the world axes (translation) and `e_k × (p − x)` (rotation).
     pub fn for_each_jacobian_column(
         &self,
         model: &HandModel,
