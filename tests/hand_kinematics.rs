@@ -58,7 +58,13 @@ fn quat(v: &serde_json::Value) -> UnitQuaternion<f64> {
 #[test]
 fn forward_kinematics_matches_mujoco_on_the_reference_hands() {
     let mut checked = 0;
-    for (m, path) in reference_models() {
+    let models = reference_models();
+    let expected: usize = models
+        .iter()
+        .flat_map(|(m, _)| m["configs"].as_array().unwrap().iter())
+        .map(|c| c["bodies"].as_object().unwrap().len() + c["sites"].as_object().unwrap().len())
+        .sum();
+    for (m, path) in models {
         let file = m["file"].as_str().unwrap();
         let model = load_mjcf(&path).unwrap_or_else(|e| panic!("{e}"));
         assert_eq!(model.nq as u64, m["nq"].as_u64().unwrap(), "{file}: nq");
@@ -100,7 +106,9 @@ fn forward_kinematics_matches_mujoco_on_the_reference_hands() {
             }
         }
     }
-    assert!(checked > 500, "{checked}");
+    // Every recorded pose was compared (the bundled hands' alone are over a hundred).
+    assert_eq!(checked, expected);
+    assert!(checked > 100, "{checked}");
 }
 
 #[test]
