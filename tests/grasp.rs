@@ -182,6 +182,33 @@ fn shadow_pinch_scores_the_same_end_to_end_and_as_a_raw_problem() {
 }
 
 #[test]
+fn bundled_grasp_scores_are_what_score_computes() {
+    let grasp: Value = serde_json::from_str(&std::fs::read_to_string(pinch()).unwrap()).unwrap();
+    let scored = json_of(&run(&[
+        "score",
+        "--grasp",
+        pinch().to_str().unwrap(),
+        "--json",
+    ]));
+    let recorded = &grasp["scores"];
+    for field in ["quality", "penetration"] {
+        let (a, b) = (
+            recorded[field].as_f64().unwrap(),
+            scored[field].as_f64().unwrap(),
+        );
+        assert!(
+            (a - b).abs() <= 1e-9 * a.abs().max(1e-3),
+            "{field}: {a} recorded, {b} now"
+        );
+    }
+    assert_eq!(recorded["limiting_task"], scored["limiting_task"]);
+    assert_eq!(
+        recorded["directions"].as_array().unwrap().len(),
+        scored["directions"].as_array().unwrap().len()
+    );
+}
+
+#[test]
 fn shadow_pinch_extreme_forces_against_the_abstract_closed_forms() {
     let out = json_of(&run(&[
         "forces",
