@@ -268,6 +268,7 @@ fn shadow_pinch_extreme_forces_against_the_abstract_closed_forms() {
     assert!(out.status.success());
     let svg = std::fs::read_to_string(&plot).unwrap();
     assert!(svg.starts_with("<svg") && svg.matches("<rect x=").count() >= 12 + 2);
+    roxmltree::Document::parse(&svg).expect("the plot is well-formed XML");
     // An existing plot is not overwritten without --force.
     let again = run(&[
         "forces",

@@ -153,6 +153,50 @@ fn point_jacobians_match_finite_differences() {
     }
 }
 
+/// The angular Jacobian (a body's angular velocity per unit joint velocity) against finite
+/// differences of its orientation, `ω ≈ log(R(q + h e_i) R(q)ᵀ) / h`, on the bundled hands (and
+/// MyoHand where the reference folder is present).
+#[test]
+fn angular_jacobians_match_finite_differences() {
+    let project = PathBuf::from(env!("CARGO_MANIFEST_DIR"));
+    let mut files = vec![
+        project.join("hands/shadow_hand.xml"),
+        project.join("hands/human_hand.xml"),
+    ];
+    if let Some(dir) = shared() {
+        files.push(dir.join("myo_sim/hand/myohand.xml"));
+    }
+    for file in files {
+        let model = load_mjcf(&file).unwrap();
+        let mut state = HandState::new(&model);
+        for (k, j) in model.joints.iter().enumerate() {
+            if let Some([lo, hi]) = j.range {
+                state.qpos[j.qpos_address] = lo + (hi - lo) * (0.2 + 0.07 * (k % 9) as f64);
+            }
+        }
+        state.forward(&model);
+        let base = state.clone();
+        for body in 1..model.bodies.len() {
+            let mut columns = vec![Vector3::zeros(); model.nv];
+            base.for_each_angular_column(&model, body, |dof, w| columns[dof] = w);
+            for joint in &model.joints {
+                let h = 1e-7;
+                let mut moved = base.clone();
+                moved.qpos[joint.qpos_address] += h;
+                moved.forward(&model);
+                let fd = (moved.body_quat[body] * base.body_quat[body].inverse()).scaled_axis() / h;
+                let w = columns[joint.dof_address];
+                assert!(
+                    (fd - w).norm() < 1e-6,
+                    "{}: body {body}, joint {:?}: {fd:?} against {w:?}",
+                    file.display(),
+                    joint.name
+                );
+            }
+        }
+    }
+}
+
 #[test]
 fn bad_mjcf_is_a_clear_error() {
     let dir = std::env::temp_dir().join(format!("tendongrasp-mjcf-{}", std::process::id()));
