@@ -41,20 +41,21 @@ fn scratch(name: &str) -> PathBuf {
 }
 
 /// The raw `solve` problem of a posed grasp, built from the hand module's primitives only:
-/// `J` rows `R_base J_p(p)` per contact, `M` columns `s F m_a` from the actuators' moments and
+/// `J` rows `R_base J_p(p)` per contact (and `nᵀ R_base J_ω` for a soft one), `M` columns `s F m_a` from the actuators' moments and
 /// force limits (activations in [0, 1] for pulling tendons, [−1, 1] for motors), and the
 /// reaction of the J1 ≤ J2 stop for every finger at J1 = J2 (capacity: the joints' 2 N·m
 /// effort, hand-data.md §1.2).
 fn raw_problem(
     scene: &Scene,
     contacts: &[(String, [f64; 3], [f64; 3])],
+    torsional_friction: f64,
     task: &[[f64; 6]],
 ) -> Value {
     let model = &scene.hand;
     let r = scene.base_pose.rotation;
     let mut jacobian: Vec<Vec<f64>> = Vec::new();
     let mut rows = [Vec::new(), Vec::new(), Vec::new()];
-    for (body, point, _) in contacts {
+    for (body, point, normal) in contacts {
         let b = model.body(body).unwrap();
         let p = scene
             .base_pose
@@ -67,6 +68,14 @@ fn raw_problem(
                     .map(|d| (r * Vector3::new(rows[0][d], rows[1][d], rows[2][d]))[k])
                     .collect(),
             );
+        }
+        if torsional_friction > 0.0 {
+            // A soft contact's row: the body's angular velocity along the normal.
+            let mut row = vec![0.0; model.nv];
+            scene.state.for_each_angular_column(model, b, |d, w| {
+                row[d] = Vector3::from(*normal).dot(&(r * w));
+            });
+            jacobian.push(row);
         }
     }
     let mut columns: Vec<Vec<f64>> = Vec::new();
@@ -104,7 +113,7 @@ fn raw_problem(
         "wrench_origin": scene.center_of_mass_in_scene().as_slice(),
         "friction_model": "pyramid",
         "pyramid_sides": 8,
-        "contacts": contacts.iter().map(|(_, p, n)| json!({"position": p, "normal": n, "friction": 0.8})).collect::<Vec<_>>(),
+        "contacts": contacts.iter().map(|(_, p, n)| json!({"position": p, "normal": n, "friction": 0.8, "torsional_friction": torsional_friction})).collect::<Vec<_>>(),
         "jacobian": jacobian,
         "actuation": {"matrix": matrix, "lower": lower, "upper": upper},
         "task": task,
@@ -130,21 +139,36 @@ fn shadow_pinch_scores_the_same_end_to_end_and_as_a_raw_problem() {
         .iter()
         .map(|w| [w[0], w[1], w[2], w[3], w[4], w[5]])
         .collect();
-    let raw = scratch("pinch_raw.json");
-    std::fs::write(
-        &raw,
-        raw_problem(&scene, &pinch_contacts(&grasp), &task).to_string(),
-    )
-    .unwrap();
-    let solved = json_of(&run(&["solve", raw.to_str().unwrap(), "--json"]));
-    let scored = json_of(&run(&[
-        "score",
-        "--grasp",
-        pinch().to_str().unwrap(),
-        "--task",
-        project().join("tasks/support.toml").to_str().unwrap(),
-        "--json",
-    ]));
+    // Point contacts (the file's metric), then soft contacts with γ = 5 mm.
+    for gamma in [0.0, 0.005] {
+        let grasp_path = if gamma == 0.0 {
+            pinch()
+        } else {
+            altered("soft.json", |v| {
+                v["metric"]["torsional_friction"] = json!(gamma)
+            })
+        };
+        let raw = scratch("pinch_raw.json");
+        let problem = raw_problem(&scene, &pinch_contacts(&grasp), gamma, &task);
+        std::fs::write(&raw, problem.to_string()).unwrap();
+        let solved = json_of(&run(&["solve", raw.to_str().unwrap(), "--json"]));
+        let scored = json_of(&run(&[
+            "score",
+            "--grasp",
+            grasp_path.to_str().unwrap(),
+            "--task",
+            project().join("tasks/support.toml").to_str().unwrap(),
+            "--json",
+        ]));
+        same_scores(&solved, &scored);
+        assert_eq!(scored["contacts"].as_array().unwrap().len(), 2);
+        assert!(scored["penetration"].as_f64().unwrap() < 1e-6);
+    }
+}
+
+/// `solve`'s and `score`'s results agree: Q, and α for every task wrench (matched by value:
+/// tasks/support.toml lists the wrenches in another order).
+fn same_scores(solved: &Value, scored: &Value) {
     let (q1, q2) = (
         solved["quality"].as_f64().unwrap(),
         scored["quality"].as_f64().unwrap(),
@@ -154,7 +178,6 @@ fn shadow_pinch_scores_the_same_end_to_end_and_as_a_raw_problem() {
         (q1 - q2).abs() <= 1e-9 * q1,
         "solve {q1} against score {q2}"
     );
-    // The same six wrenches (tasks/support.toml lists them in another order).
     let directions = |v: &Value| -> Vec<(Vec<f64>, f64)> {
         v["directions"]
             .as_array()
@@ -166,8 +189,8 @@ fn shadow_pinch_scores_the_same_end_to_end_and_as_a_raw_problem() {
             })
             .collect()
     };
-    let scored_directions = directions(&scored);
-    for (task, a) in directions(&solved) {
+    let scored_directions = directions(scored);
+    for (task, a) in directions(solved) {
         let (_, b) = scored_directions
             .iter()
             .find(|(t, _)| t.iter().zip(&task).all(|(x, y)| (x - y).abs() < 1e-12))
@@ -177,8 +200,6 @@ fn shadow_pinch_scores_the_same_end_to_end_and_as_a_raw_problem() {
             "{task:?}: {a} against {b}"
         );
     }
-    assert_eq!(scored["contacts"].as_array().unwrap().len(), 2);
-    assert!(scored["penetration"].as_f64().unwrap() < 1e-6);
 }
 
 #[test]
