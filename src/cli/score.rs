@@ -120,8 +120,14 @@ pub fn run(args: ScoreArgs) -> anyhow::Result<()> {
 
 fn report(path: &Path, scene: &Scene, s: &Score, ik_residual: Option<f64>) -> String {
     let name = |b: usize| scene.hand.bodies[b].name.clone().unwrap_or_default();
+    let reactions = s.problem.actuator_count() - scene.hand.actuators.len();
+    let stops = if reactions > 0 {
+        format!(" (of which {reactions} the reactions of active joint inequalities)")
+    } else {
+        String::new()
+    };
     let mut out = format!(
-        "{}: {} on {}; {}\n\ncontacts (scene frame):\n",
+        "{}: {} on {}; {}{stops}\n\ncontacts (scene frame):\n",
         path.display(),
         scene.hand_path.display(),
         scene.object_path.display(),
