@@ -237,6 +237,26 @@ fn bad_mjcf_is_a_clear_error() {
             "<mujoco><worldbody><body><joint type=\"screw\"/></body></worldbody></mujoco>",
             "screw",
         ),
+        (
+            "tendon_site.xml",
+            "<mujoco><worldbody><body><site name=\"a\"/></body></worldbody>\n<tendon><spatial><site site=\"a\"/><site site=\"b\"/></spatial></tendon></mujoco>",
+            ":2: <site>: unknown site `b`",
+        ),
+        (
+            "tendon_wrap.xml",
+            "<mujoco><worldbody><body><site name=\"a\"/><geom name=\"g\" type=\"box\" size=\"1 1 1\"/></body></worldbody><tendon><spatial><site site=\"a\"/><geom geom=\"g\"/><site site=\"a\"/></spatial></tendon></mujoco>",
+            "tendons wrap spheres and cylinders only",
+        ),
+        (
+            "tendon_start.xml",
+            "<mujoco><worldbody><body><site name=\"a\"/><geom name=\"g\" size=\"1\"/></body></worldbody><tendon><spatial><geom geom=\"g\"/><site site=\"a\"/></spatial></tendon></mujoco>",
+            "must follow a site",
+        ),
+        (
+            "inequality.xml",
+            "<mujoco><custom><text name=\"joint_inequalities\" data=\"j1 &lt;= j9\"/></custom><worldbody><body><joint name=\"j1\"/></body></worldbody></mujoco>",
+            "unknown joint `j9`",
+        ),
     ];
     for (name, text, expected) in cases {
         let path = dir.join(name);
