@@ -423,3 +423,19 @@ fn bad_grasps_are_clear_errors() {
     args.extend(["--task", "/nonexistent/task.toml"]);
     fails_naming(&args, &["/nonexistent/task.toml"]);
 }
+
+/// The README's grasp-file and targets-file examples are valid files.
+#[test]
+fn readme_examples_parse() {
+    let readme = std::fs::read_to_string(project().join("README.md")).unwrap();
+    let block_after = |marker: &str| {
+        let start = readme.find(marker).unwrap();
+        let open = start + readme[start..].find("```json\n").unwrap() + 8;
+        let close = open + readme[open..].find("```").unwrap();
+        readme[open..close].to_string()
+    };
+    GraspFile::parse(&block_after("A **grasp file** (JSON)")).unwrap();
+    let targets = scratch("readme_targets.json");
+    std::fs::write(&targets, block_after("The targets file:")).unwrap();
+    tendongrasp::grasp::TargetsFile::read(&targets).unwrap();
+}
