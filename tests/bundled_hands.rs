@@ -2,6 +2,8 @@
 //! `../shared` is present, against the Menagerie model of the same Shadow hand. (MuJoCo's own
 //! kinematics of both files are checked in `hand_kinematics.rs`.)
 
+mod common;
+
 use nalgebra::{UnitQuaternion, Vector3};
 use std::path::PathBuf;
 use tendongrasp::hand::{load_mjcf, GeomShape, HandModel, HandState};
@@ -100,23 +102,9 @@ fn shadow_kinematics_equal_the_menagerie_model_in_the_palm_frame() {
     }
 }
 
-/// Each joint's torque range, from `hand info --json`.
-fn torque_ranges(file: &str) -> serde_json::Value {
-    let out = std::process::Command::new(env!("CARGO_BIN_EXE_tendongrasp"))
-        .args(["hand", "info", bundled(file).to_str().unwrap(), "--json"])
-        .output()
-        .unwrap();
-    assert!(
-        out.status.success(),
-        "{}",
-        String::from_utf8_lossy(&out.stderr)
-    );
-    serde_json::from_slice(&out.stdout).unwrap()
-}
-
 #[test]
 fn shadow_actuation_is_antagonistic_pairs_at_the_urdf_efforts() {
-    let info = torque_ranges("shadow_hand.xml");
+    let info = common::hand_info_json(&bundled("shadow_hand.xml"));
     let actuators = info["actuators"].as_array().unwrap();
     // 20 driven degrees of freedom (the J1/J2 pair of each finger is one), two tendons each.
     assert_eq!(actuators.len(), 40);
@@ -161,7 +149,7 @@ fn shadow_actuation_is_antagonistic_pairs_at_the_urdf_efforts() {
 
 #[test]
 fn human_hand_has_the_papers_tendon_counts_and_marks_the_middle_finger() {
-    let info = torque_ranges("human_hand.xml");
+    let info = common::hand_info_json(&bundled("human_hand.xml"));
     // Fu & Pollard: thumb 8 tendons, index 7, middle 6; ring and little have none.
     assert_eq!(
         info["actuators_per_digit"],

@@ -2,6 +2,8 @@
 //! `tools/mujoco_fk_reference.py` from MuJoCo 4.0.1) on the shared Menagerie and MyoHand files,
 //! point Jacobians against finite differences, and bad MJCF input.
 
+mod common;
+
 use nalgebra::{Quaternion, UnitQuaternion, Vector3};
 use std::path::PathBuf;
 use tendongrasp::hand::{load_mjcf, HandState};
@@ -403,16 +405,7 @@ fn actuator_moments_and_force_ranges_match_mujoco() {
 fn hand_info_lists_joints_actuators_and_torque_ranges() {
     let Some(dir) = shared() else { return };
     let file = dir.join("mujoco_menagerie/shadow_hand/right_hand.xml");
-    let out = std::process::Command::new(env!("CARGO_BIN_EXE_tendongrasp"))
-        .args(["hand", "info", file.to_str().unwrap(), "--json"])
-        .output()
-        .unwrap();
-    assert!(
-        out.status.success(),
-        "{}",
-        String::from_utf8_lossy(&out.stderr)
-    );
-    let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    let v = common::hand_info_json(&file);
     assert_eq!(v["dof"], 24);
     assert_eq!(v["joints"].as_array().unwrap().len(), 24);
     let j = &v["joints"][0];
