@@ -113,14 +113,23 @@ fn forward_kinematics_matches_mujoco_on_the_reference_hands() {
     assert!(checked > 100, "{checked}");
 }
 
+/// Point Jacobians (of a point fixed to each body) and angular Jacobians (each body's angular
+/// velocity) against finite differences of forward kinematics, `(p(q + h e_i) − p(q)) / h` and
+/// `log(R(q + h e_i) R(q)ᵀ) / h`, on the bundled hands and, where the reference folder is
+/// present, Menagerie's Shadow Hand and MyoHand.
 #[test]
-fn point_jacobians_match_finite_differences() {
-    let Some(dir) = shared() else { return };
-    for file in [
-        "mujoco_menagerie/shadow_hand/right_hand.xml",
-        "myo_sim/hand/myohand.xml",
-    ] {
-        let model = load_mjcf(&dir.join(file)).unwrap();
+fn jacobians_match_finite_differences() {
+    let project = PathBuf::from(env!("CARGO_MANIFEST_DIR"));
+    let mut files = vec![
+        project.join("hands/shadow_hand.xml"),
+        project.join("hands/human_hand.xml"),
+    ];
+    if let Some(dir) = shared() {
+        files.push(dir.join("mujoco_menagerie/shadow_hand/right_hand.xml"));
+        files.push(dir.join("myo_sim/hand/myohand.xml"));
+    }
+    for file in files {
+        let model = load_mjcf(&file).unwrap();
         let mut state = HandState::new(&model);
         for (k, j) in model.joints.iter().enumerate() {
             if let Some([lo, hi]) = j.range {
@@ -134,65 +143,32 @@ fn point_jacobians_match_finite_differences() {
             let offset = base.body_quat[body] * Vector3::new(0.004, -0.002, 0.01);
             let p = base.body_pos[body] + offset;
             base.point_jacobian(&model, body, &p, &mut jac);
-            for (dof, joint) in model.joints.iter().enumerate() {
+            let mut angular = vec![Vector3::zeros(); model.nv];
+            base.for_each_angular_column(&model, body, |dof, w| angular[dof] = w);
+            for joint in &model.joints {
+                let dof = joint.dof_address;
                 let h = 1e-7;
                 let mut moved = base.clone();
                 moved.qpos[joint.qpos_address] += h;
                 moved.forward(&model);
-                let p2 = moved.body_pos[body]
-                    + moved.body_quat[body] * (base.body_quat[body].inverse() * offset);
-                let fd = (p2 - p) / h;
+                let turn = moved.body_quat[body] * base.body_quat[body].inverse();
+                let fd = (moved.body_pos[body] + turn * offset - p) / h;
                 for k in 0..3 {
                     assert!(
                         (fd[k] - jac[k][dof]).abs() < 1e-6,
-                        "{file}: body {body} dof {dof}: {} vs {}",
+                        "{}: body {body} dof {dof}: {} vs {}",
+                        file.display(),
                         fd[k],
                         jac[k][dof]
                     );
                 }
-            }
-        }
-    }
-}
-
-/// The angular Jacobian (a body's angular velocity per unit joint velocity) against finite
-/// differences of its orientation, `ω ≈ log(R(q + h e_i) R(q)ᵀ) / h`, on the bundled hands (and
-/// MyoHand where the reference folder is present).
-#[test]
-fn angular_jacobians_match_finite_differences() {
-    let project = PathBuf::from(env!("CARGO_MANIFEST_DIR"));
-    let mut files = vec![
-        project.join("hands/shadow_hand.xml"),
-        project.join("hands/human_hand.xml"),
-    ];
-    if let Some(dir) = shared() {
-        files.push(dir.join("myo_sim/hand/myohand.xml"));
-    }
-    for file in files {
-        let model = load_mjcf(&file).unwrap();
-        let mut state = HandState::new(&model);
-        for (k, j) in model.joints.iter().enumerate() {
-            if let Some([lo, hi]) = j.range {
-                state.qpos[j.qpos_address] = lo + (hi - lo) * (0.2 + 0.07 * (k % 9) as f64);
-            }
-        }
-        state.forward(&model);
-        let base = state.clone();
-        for body in 1..model.bodies.len() {
-            let mut columns = vec![Vector3::zeros(); model.nv];
-            base.for_each_angular_column(&model, body, |dof, w| columns[dof] = w);
-            for joint in &model.joints {
-                let h = 1e-7;
-                let mut moved = base.clone();
-                moved.qpos[joint.qpos_address] += h;
-                moved.forward(&model);
-                let fd = (moved.body_quat[body] * base.body_quat[body].inverse()).scaled_axis() / h;
-                let w = columns[joint.dof_address];
+                let fd = turn.scaled_axis() / h;
                 assert!(
-                    (fd - w).norm() < 1e-6,
-                    "{}: body {body}, joint {:?}: {fd:?} against {w:?}",
+                    (fd - angular[dof]).norm() < 1e-6,
+                    "{}: body {body}, joint {:?}: {fd:?} against {:?}",
                     file.display(),
-                    joint.name
+                    joint.name,
+                    angular[dof]
                 );
             }
         }

@@ -64,32 +64,12 @@ fn fk(args: FkArgs) -> anyhow::Result<()> {
             )
         })?;
         for (name, value) in &values {
-            let j = model.joint(name).with_context(|| {
-                format!(
-                    "{}: unknown joint `{name}` in {}",
-                    path.display(),
-                    args.file.display()
-                )
-            })?;
-            let joint = &model.joints[j];
-            if !matches!(joint.kind, JointKind::Hinge | JointKind::Slide) {
-                anyhow::bail!(
-                    "{}: joint `{name}` is a ball or free joint; give hinge and slide values only",
-                    path.display()
-                );
+            let warning = state
+                .set_joint(&model, name, *value)
+                .with_context(|| format!("{}: for {}", path.display(), args.file.display()))?;
+            if let Some(w) = warning {
+                eprintln!("warning: {}: {w}", path.display());
             }
-            if !value.is_finite() {
-                anyhow::bail!(
-                    "{}: joint `{name}`: the value must be a finite number",
-                    path.display()
-                );
-            }
-            if let Some([lo, hi]) = joint.range {
-                if *value < lo || *value > hi {
-                    eprintln!("warning: {}: joint `{name}` = {value} is outside its range [{lo}, {hi}]; used as given", path.display());
-                }
-            }
-            state.set_joint(&model, name, *value)?;
         }
         state.forward(&model);
     }
@@ -177,35 +157,41 @@ fn torque_ranges(model: &HandModel, moments: &[Vec<f64>]) -> Vec<[f64; 2]> {
     ranges
 }
 
-/// The digit a body belongs to: the child of the nearest branching ancestor (a body with
-/// several child bodies) on its chain, named; `None` above the first branch.
-fn digit_of(model: &HandModel, body: usize) -> Option<usize> {
-    let children = |b: usize| model.bodies.iter().filter(|x| x.parent == Some(b)).count();
-    let mut b = body;
-    while let Some(p) = model.bodies[b].parent {
-        if children(p) > 1 {
-            return Some(b);
+/// Each joint's digit: the child of the nearest branching ancestor of its body (a body with
+/// several child bodies), by name; `(base chain)` above the first branch.
+fn joint_digits(model: &HandModel) -> Vec<String> {
+    let mut children = vec![0usize; model.bodies.len()];
+    for body in &model.bodies {
+        if let Some(p) = body.parent {
+            children[p] += 1;
         }
-        b = p;
     }
-    None
+    let digit_of = |body: usize| {
+        let mut b = body;
+        while let Some(p) = model.bodies[b].parent {
+            if children[p] > 1 {
+                return model.bodies[b].name.clone();
+            }
+            b = p;
+        }
+        None
+    };
+    model
+        .joints
+        .iter()
+        .map(|j| digit_of(j.body).unwrap_or_else(|| "(base chain)".into()))
+        .collect()
 }
 
-/// The digits an actuator acts on (by its moment vector), by name.
-fn actuator_digits(model: &HandModel, moment: &[f64]) -> Vec<String> {
+/// The digits an actuator acts on (the joints its moment vector reaches), by name.
+fn actuator_digits(model: &HandModel, joint_digits: &[String], moment: &[f64]) -> Vec<String> {
     let mut digits: Vec<String> = Vec::new();
-    for j in &model.joints {
-        if moment[j.dof_address..j.dof_address + j.kind.nv()]
+    for (j, digit) in model.joints.iter().zip(joint_digits) {
+        let acts = moment[j.dof_address..j.dof_address + j.kind.nv()]
             .iter()
-            .all(|m| *m == 0.0)
-        {
-            continue;
-        }
-        let digit = digit_of(model, j.body)
-            .and_then(|b| model.bodies[b].name.clone())
-            .unwrap_or_else(|| "(base chain)".into());
-        if !digits.contains(&digit) {
-            digits.push(digit);
+            .any(|m| *m != 0.0);
+        if acts && !digits.contains(digit) {
+            digits.push(digit.clone());
         }
     }
     digits
@@ -229,7 +215,11 @@ fn info(args: InfoArgs) -> anyhow::Result<()> {
             m
         })
         .collect();
-    let digits: Vec<Vec<String>> = moments.iter().map(|m| actuator_digits(&model, m)).collect();
+    let joint_digit = joint_digits(&model);
+    let digits: Vec<Vec<String>> = moments
+        .iter()
+        .map(|m| actuator_digits(&model, &joint_digit, m))
+        .collect();
     let mut per_digit: Vec<(String, usize)> = Vec::new();
     for d in &digits {
         let key = d.join("+");

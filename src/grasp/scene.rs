@@ -3,7 +3,7 @@
 
 use super::file::{resolve, GraspFile};
 use super::GraspError;
-use crate::hand::{load_hand, HandModel, HandState, JointKind};
+use crate::hand::{load_hand, HandError, HandModel, HandState, JointKind};
 use crate::object::{load_mesh, repair, MassProperties, ObjectShape};
 use nalgebra::{Isometry3, Point3, Vector3};
 use std::collections::BTreeMap;
@@ -99,31 +99,14 @@ impl Scene {
     pub fn set_joints(&mut self, joints: &BTreeMap<String, f64>) -> Result<(), GraspError> {
         self.state.qpos = self.hand.reference_qpos();
         for (name, &value) in joints {
-            let field = format!("joints.{name}");
-            let j = self.hand.joint(name).ok_or_else(|| {
-                GraspError::invalid(
-                    &field,
-                    format!("{} has no joint of this name", self.hand_path.display()),
-                )
+            let warning = self.state.set_joint(&self.hand, name, value).map_err(|e| {
+                let reason = match e {
+                    HandError::JointValue { reason, .. } => reason.to_string(),
+                    _ => format!("{} has no joint of this name", self.hand_path.display()),
+                };
+                GraspError::invalid(&format!("joints.{name}"), reason)
             })?;
-            let joint = &self.hand.joints[j];
-            if !matches!(joint.kind, JointKind::Hinge | JointKind::Slide) {
-                return Err(GraspError::invalid(
-                    &field,
-                    "is a ball or free joint: give hinge and slide values only",
-                ));
-            }
-            if !value.is_finite() {
-                return Err(GraspError::invalid(&field, "must be a finite number"));
-            }
-            if let Some([lo, hi]) = joint.range {
-                if value < lo || value > hi {
-                    self.warnings.push(format!(
-                        "joint `{name}` = {value} is outside its range [{lo}, {hi}]; used as given"
-                    ));
-                }
-            }
-            self.state.qpos[joint.qpos_address] = value;
+            self.warnings.extend(warning);
         }
         self.state.forward(&self.hand);
         Ok(())

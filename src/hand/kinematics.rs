@@ -40,19 +40,38 @@ impl HandState {
         s
     }
 
-    /// Sets a hinge's or slide's value by name.
+    /// Sets a hinge's or slide's value by name (a MuJoCo qpos value; call
+    /// [`HandState::forward`] after). An unknown name, a ball or free joint and a value that is
+    /// not finite are errors; a value outside the joint's range is used as given, and the
+    /// returned warning says so.
     pub fn set_joint(
         &mut self,
         model: &HandModel,
         name: &str,
         value: f64,
-    ) -> Result<(), HandError> {
+    ) -> Result<Option<String>, HandError> {
         let j = model
             .joint(name)
-            .filter(|&j| matches!(model.joints[j].kind, JointKind::Hinge | JointKind::Slide))
             .ok_or_else(|| HandError::UnknownJoint(name.to_string()))?;
-        self.qpos[model.joints[j].qpos_address] = value;
-        Ok(())
+        let joint = &model.joints[j];
+        let invalid = |reason| HandError::JointValue {
+            joint: name.to_string(),
+            reason,
+        };
+        if !matches!(joint.kind, JointKind::Hinge | JointKind::Slide) {
+            return Err(invalid(
+                "is a ball or free joint: give hinge and slide values only",
+            ));
+        }
+        if !value.is_finite() {
+            return Err(invalid("must be a finite number"));
+        }
+        self.qpos[joint.qpos_address] = value;
+        Ok(joint.range.and_then(|[lo, hi]| {
+            (value < lo || value > hi).then(|| {
+                format!("joint `{name}` = {value} is outside its range [{lo}, {hi}]; used as given")
+            })
+        }))
     }
 
     /// Computes every body's and site's world pose from `qpos` (MuJoCo's `mj_kinematics`):

@@ -72,4 +72,12 @@ pub enum HandError {
     /// A joint name that the model does not have.
     #[error("unknown joint `{0}`")]
     UnknownJoint(String),
+    /// A joint value that cannot be used.
+    #[error("joint `{joint}` {reason}")]
+    JointValue {
+        /// The joint.
+        joint: String,
+        /// What is wrong.
+        reason: &'static str,
+    },
 }

@@ -79,6 +79,9 @@ pub struct FitProblem<'a> {
     pub(super) joints: Vec<usize>,
     /// Variable index of each degree of freedom, if it is one.
     dof_variable: Vec<Option<usize>>,
+    /// The variables' box: joint ranges, unbounded elsewhere.
+    lower: DVector<f64>,
+    upper: DVector<f64>,
     state: RefCell<HandState>,
 }
 
@@ -102,8 +105,15 @@ impl<'a> FitProblem<'a> {
             .filter(|j| !locked.contains(j))
             .collect();
         let mut dof_variable = vec![None; model.nv];
+        let n = offset + joints.len();
+        let mut lower = DVector::from_element(n, f64::NEG_INFINITY);
+        let mut upper = DVector::from_element(n, f64::INFINITY);
         for (i, &j) in joints.iter().enumerate() {
             dof_variable[model.joints[j].dof_address] = Some(offset + i);
+            if let Some([lo, hi]) = model.joints[j].range {
+                lower[offset + i] = lo;
+                upper[offset + i] = hi;
+            }
         }
         let colliders = if obstacle.is_some_and(|o| o.shape.is_watertight()) {
             (0..model.geoms.len())
@@ -124,6 +134,8 @@ impl<'a> FitProblem<'a> {
             start_qpos,
             joints,
             dof_variable,
+            lower,
+            upper,
             state: RefCell::new(HandState::new(model)),
         }
     }
@@ -168,17 +180,19 @@ impl<'a> FitProblem<'a> {
         (base, qpos)
     }
 
-    /// Residuals and, if asked, their Jacobian at `x`.
+    /// The number of residuals: 6 per target, one per collision geom.
+    fn residual_count(&self) -> usize {
+        6 * self.targets.len() + self.colliders.len()
+    }
+
+    /// Residuals and, if asked, their Jacobian at `x` (written into a zeroed matrix of
+    /// [`FitProblem::residual_count`] rows).
     fn evaluate(&self, x: &DVector<f64>, mut jacobian: Option<&mut DMatrix<f64>>) -> DVector<f64> {
         let (base, qpos) = self.pose(x);
         let mut state = self.state.borrow_mut();
         state.qpos.copy_from_slice(&qpos);
         state.forward(self.model);
-        let rows = 6 * self.targets.len() + self.colliders.len();
-        let mut r = DVector::zeros(rows);
-        if let Some(j) = jacobian.as_deref_mut() {
-            *j = DMatrix::zeros(rows, x.len());
-        }
+        let mut r = DVector::zeros(self.residual_count());
         let rotation = base.rotation;
         let lj = if self.free_base {
             left_jacobian(&Vector3::new(x[3], x[4], x[5]))
@@ -286,7 +300,7 @@ impl Jacobian for FitProblem<'_> {
     type Jacobian = DMatrix<f64>;
 
     fn jacobian(&self, x: &Self::Param) -> Result<Self::Jacobian, Error> {
-        let mut j = DMatrix::zeros(0, 0);
+        let mut j = DMatrix::zeros(self.residual_count(), x.len());
         self.evaluate(x, Some(&mut j));
         Ok(j)
     }
@@ -294,42 +308,24 @@ impl Jacobian for FitProblem<'_> {
 
 impl Project for FitProblem<'_> {
     fn bounds(&self) -> (DVector<f64>, DVector<f64>) {
-        let n = self.variable_count();
-        let offset = if self.free_base { 6 } else { 0 };
-        let mut lower = DVector::from_element(n, f64::NEG_INFINITY);
-        let mut upper = DVector::from_element(n, f64::INFINITY);
-        for (i, &j) in self.joints.iter().enumerate() {
-            if let Some([lo, hi]) = self.model.joints[j].range {
-                lower[offset + i] = lo;
-                upper[offset + i] = hi;
-            }
-        }
-        (lower, upper)
+        (self.lower.clone(), self.upper.clone())
     }
 
     /// Joint ranges as hard bounds, then each inequality `q_a ≤ q_b` of the model: a violating
     /// pair moves to its mean (clamped into both ranges).
     fn project(&self, x: &mut DVector<f64>) {
-        let offset = if self.free_base { 6 } else { 0 };
-        let variable = |joint: usize| self.joints.iter().position(|&j| j == joint);
-        for (i, &j) in self.joints.iter().enumerate() {
-            if let Some([lo, hi]) = self.model.joints[j].range {
-                x[offset + i] = x[offset + i].clamp(lo, hi);
-            }
+        for i in 0..x.len() {
+            x[i] = x[i].clamp(self.lower[i], self.upper[i]);
         }
+        let variable = |j: usize| self.dof_variable[self.model.joints[j].dof_address];
         for &(a, b) in &self.model.joint_inequalities {
             let (Some(ia), Some(ib)) = (variable(a), variable(b)) else {
                 continue;
             };
-            let (qa, qb) = (x[offset + ia], x[offset + ib]);
-            if qa > qb {
-                let mean = 0.5 * (qa + qb);
-                let clamp = |j: usize, v: f64| match self.model.joints[j].range {
-                    Some([lo, hi]) => v.clamp(lo, hi),
-                    None => v,
-                };
-                x[offset + ia] = clamp(a, mean);
-                x[offset + ib] = clamp(b, mean).max(x[offset + ia]);
+            if x[ia] > x[ib] {
+                let mean = 0.5 * (x[ia] + x[ib]);
+                x[ia] = mean.clamp(self.lower[ia], self.upper[ia]);
+                x[ib] = mean.clamp(self.lower[ib], self.upper[ib]).max(x[ia]);
             }
         }
     }
