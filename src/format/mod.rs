@@ -5,5 +5,6 @@ mod problem_file;
 mod result_json;
 
 pub use error::FormatError;
+pub(crate) use problem_file::{deserialize_json, read_limited, ParseFailure};
 pub use problem_file::{parse_problem, read_problem, ProblemSpec, MAX_PROBLEM_FILE_BYTES};
 pub use result_json::quality_json;

@@ -27,12 +27,13 @@
 //! `task` and `scores` are optional; `scores` is written by the tools.
 
 use super::GraspError;
+use crate::format::{deserialize_json, read_limited, ParseFailure};
 use nalgebra::{Isometry3, Quaternion, Translation3, UnitQuaternion, Vector3};
 use serde::{Deserialize, Serialize};
 use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};
 
-/// Largest accepted grasp file.
+/// Largest accepted grasp or targets file.
 pub const MAX_GRASP_FILE_BYTES: u64 = 16 * 1024 * 1024;
 
 /// Tolerance on a quaternion's length: `| ‖q‖ − 1 | ≤ 1e-6`.
@@ -202,33 +203,13 @@ pub struct GraspFile {
 impl GraspFile {
     /// Reads and checks a grasp file (types, unknown fields, finite numbers).
     pub fn read(path: &Path) -> Result<Self, GraspError> {
-        let name = path.display().to_string();
-        let io = |cause| GraspError::Io {
-            path: name.clone(),
-            cause,
-        };
-        let size = std::fs::metadata(path).map_err(io)?.len();
-        if size > MAX_GRASP_FILE_BYTES {
-            return Err(GraspError::invalid(
-                "file",
-                format!("{size} bytes is more than the limit of {MAX_GRASP_FILE_BYTES}"),
-            )
-            .in_file(path));
-        }
-        let text = std::fs::read_to_string(path).map_err(io)?;
+        let text = read_limited(path, MAX_GRASP_FILE_BYTES)?;
         Self::parse(&text).map_err(|e| e.in_file(path))
     }
 
     /// Parses grasp JSON.
     pub fn parse(text: &str) -> Result<Self, GraspError> {
-        let de = &mut serde_json::Deserializer::from_str(text);
-        let grasp: GraspFile = serde_path_to_error::deserialize(de).map_err(|e| {
-            let field = e.path().to_string();
-            GraspError::invalid(
-                if field == "." { "file" } else { &field },
-                e.into_inner().to_string(),
-            )
-        })?;
+        let grasp: GraspFile = parse_json(text)?;
         grasp.check()?;
         Ok(grasp)
     }
@@ -283,6 +264,27 @@ impl GraspFile {
     pub fn to_json(&self) -> String {
         serde_json::to_string_pretty(self).expect("a grasp file serialises") + "\n"
     }
+}
+
+/// Deserialises JSON text of this module's formats; a failure names the field (`file` for the
+/// whole document), with the line and column.
+pub(super) fn parse_json<T: serde::de::DeserializeOwned>(text: &str) -> Result<T, GraspError> {
+    deserialize_json(text).map_err(|failure| match failure {
+        ParseFailure::Syntax {
+            field,
+            message,
+            line,
+            column,
+        } => GraspError::invalid(
+            if field == "." || field == "?" {
+                "file"
+            } else {
+                &field
+            },
+            format!("{message} (line {line}, column {column})"),
+        ),
+        ParseFailure::Invalid(cause) => GraspError::Metric(cause),
+    })
 }
 
 /// A path in a grasp file resolved against the file's folder.

@@ -28,14 +28,9 @@ use thiserror::Error;
 /// Why a grasp could not be read, posed or scored.
 #[derive(Debug, Error)]
 pub enum GraspError {
-    /// A file could not be read.
-    #[error("{path}: cannot read the file: {cause}")]
-    Io {
-        /// The file.
-        path: String,
-        /// The system's reason.
-        cause: std::io::Error,
-    },
+    /// A file could not be read (missing, unreadable, too large).
+    #[error(transparent)]
+    File(#[from] crate::format::FormatError),
     /// A field with a wrong value, named with its file when known.
     #[error("{}{field}: {reason}", file.as_ref().map(|f| format!("{f}: ")).unwrap_or_default())]
     Invalid {

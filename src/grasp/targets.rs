@@ -24,9 +24,10 @@
 //! the hand starts unrotated, moved so that its pads' centroid sits on the targets' centroid.
 //! With `fixed_base` only the fingers move; `locked` joints keep their starting values.
 
-use super::file::{GraspFile, Pose};
+use super::file::{parse_json, GraspFile, Pose, MAX_GRASP_FILE_BYTES};
 use super::scene::Scene;
 use super::GraspError;
+use crate::format::read_limited;
 use crate::ik::{FitOptions, Target};
 use crate::task::Frame;
 use nalgebra::{Isometry3, Point3, Translation3, Vector3};
@@ -90,15 +91,8 @@ pub struct TargetsFile {
 impl TargetsFile {
     /// Reads a targets file.
     pub fn read(path: &Path) -> Result<Self, GraspError> {
-        let text = std::fs::read_to_string(path).map_err(|cause| GraspError::Io {
-            path: path.display().to_string(),
-            cause,
-        })?;
-        let de = &mut serde_json::Deserializer::from_str(&text);
-        let file: TargetsFile = serde_path_to_error::deserialize(de).map_err(|e| {
-            let field = e.path().to_string();
-            GraspError::invalid(&field, e.into_inner().to_string()).in_file(path)
-        })?;
+        let text = read_limited(path, MAX_GRASP_FILE_BYTES)?;
+        let file: TargetsFile = parse_json(&text).map_err(|e| e.in_file(path))?;
         if file.targets.is_empty() {
             return Err(
                 GraspError::invalid("targets", "give at least one pad target").in_file(path),
