@@ -1,40 +1,49 @@
-//! A dense bounded-variable primal simplex for small LPs `min cᵀx  s.t.  A x = b,  l ≤ x ≤ u`,
-//! with an explicit basis inverse, a composite phase 1 that starts from any basis, and warm
-//! starts.
+//! A dense bounded-variable simplex for small LPs `min cᵀx  s.t.  A x = b,  l ≤ x ≤ u`, with an
+//! explicit basis inverse, a dual phase for dual-feasible starts, a composite primal phase 1 that
+//! starts from any basis, and warm starts.
 //!
 //! - Variables: the LP's columns, then one artificial per equality row without a slack (the unit
-//!   column `e_r`, fixed at 0). The cold basis is those artificials and the slacks.
-//! - Phase 1 minimises the sum of bound violations of the basic variables (cost −1 for a
-//!   variable below its lower bound, +1 above its upper bound, recomputed every iteration), so a
-//!   warm basis that is infeasible for a new direction is repaired where it stands.
-//! - Phase 2 minimises `−α` (column 0). Only α has a cost, so the duals are `y = −(row of B⁻¹ at
-//!   α's position)`; reduced costs `d = c − Aᵀy` are then updated from the pivot row
-//!   `α_r = e_rᵀ B⁻¹ A` as `d ← d − (d_q/α_rq) α_r`, which the Devex weights need anyway.
-//! - Devex pricing (largest `d_j²/γ_j`); Harris' two-pass ratio test with bound flips; after a
-//!   long run of degenerate pivots, Bland's smallest-index rule until progress resumes
-//!   (anti-cycling).
-//! - `B⁻¹` (column-major) is updated by an eta step per pivot and recomputed by Gauss–Jordan
-//!   elimination with partial pivoting every [`REFACTOR_INTERVAL`] pivots.
-//! - The iteration loop and everything it calls are inlined into two builds of [`Engine::run`]:
+//!   column `e_r`, fixed at 0). The cold basis is the crash basis of [`super::crash`]: activation
+//!   columns in the joint rows, artificials and slacks elsewhere.
+//! - Only α (column 0) has a cost: phase 2 minimises `−α`, so the duals are
+//!   `y = −(row of B⁻¹ at α's position)` and `d = c − Aᵀy`.
+//! - A start whose reduced costs have the optimal signs (after moving boxed columns to the bound
+//!   their sign asks for) runs the dual simplex of [`super::dual`] to primal feasibility; then,
+//!   and for every other start, the primal simplex runs to the end. Its phase 1 minimises the sum
+//!   of the basic variables' bound violations (cost −1 below the lower bound, +1 above the upper
+//!   one, recomputed every iteration), so an infeasible start is repaired where it stands.
+//! - After each pivot the reduced costs are updated from the pivot row `α_r = e_rᵀ B⁻¹ A` as
+//!   `d ← d − (d_q/α_rq) α_r`; Devex pricing (largest `d_j²/γ_j`); Harris' two-pass ratio test
+//!   with bound flips; after a long run of degenerate pivots, Bland's smallest-index rule until
+//!   progress resumes (anti-cycling).
+//! - Per-column state that the pricing loops read (reduced costs, weights, whether a column may
+//!   rise or fall) is kept in flat `f64` arrays and the basic variables' values and bounds by
+//!   row, so that the loops are branch-free and vectorise.
+//! - `B⁻¹` ([`BasisInverse`]) is updated by an eta step per pivot and recomputed every
+//!   [`REFACTOR_INTERVAL`] pivots.
+//! - The iteration loops and everything they call are inlined into two builds of [`Engine::run`]:
 //!   baseline and AVX2 + FMA, chosen once per engine.
 
-use super::kernels::{axpy, dot, has_avx2_fma};
+use super::dual::Breakpoint;
+use super::inverse::BasisInverse;
+use super::kernels::{argmax_positive, axpy, has_avx2_fma};
 use super::lp::StandardLp;
 use crate::metric::layout::ALPHA;
 
 /// Primal feasibility tolerance (bound violations, relative to `1 + |bound|`).
-const TOL_PRIMAL: f64 = 1e-9;
+pub(super) const TOL_PRIMAL: f64 = 1e-9;
 /// Dual feasibility tolerance on reduced costs.
-const TOL_DUAL: f64 = 1e-9;
-/// Smallest pivot element accepted in the ratio test.
-const TOL_PIVOT: f64 = 1e-9;
+pub(super) const TOL_DUAL: f64 = 1e-9;
+/// Smallest pivot element accepted in the ratio tests.
+pub(super) const TOL_PIVOT: f64 = 1e-9;
 /// Pivots between two recomputations of `B⁻¹`.
 const REFACTOR_INTERVAL: usize = 128;
 /// Devex reference weights are reset when one exceeds this.
 const DEVEX_RESET: f64 = 1e6;
 
+/// Where a variable is.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
-enum At {
+pub(super) enum At {
     Basic,
     Lower,
     Upper,
@@ -60,11 +69,13 @@ pub enum EngineOutcome {
 pub struct EngineCounters {
     /// Basis changes.
     pub pivots: usize,
-    /// Bound flips of the entering variable (no basis change).
+    /// Basis changes made by the dual simplex (included in `pivots`).
+    pub dual_pivots: usize,
+    /// Bound flips without a basis change.
     pub flips: usize,
     /// Recomputations of `B⁻¹`.
     pub refactorizations: usize,
-    /// Starts from the slack/artificial basis.
+    /// Starts from the crash basis.
     pub cold_starts: usize,
 }
 
@@ -77,52 +88,73 @@ pub struct BasisSnapshot {
     alpha_row: Option<usize>,
 }
 
-/// A blocking basic variable found by the ratio test.
-#[derive(Debug, Clone, Copy)]
-struct Block {
-    row: usize,
-    step: f64,
-    rate: f64,
-    to_upper: bool,
+/// A saved basis with its inverse: valid as a start while the LP's data, α's column aside, is
+/// unchanged.
+#[derive(Debug, Clone, Default)]
+pub struct FactoredBasis {
+    snapshot: BasisSnapshot,
+    inverse: Vec<f64>,
+    since_refactor: usize,
 }
 
 /// The simplex's reusable workspace: every buffer is allocated once, for one LP shape.
 #[derive(Debug, Clone)]
 pub struct Engine {
-    m: usize,
-    cols: usize,
-    /// `B⁻¹`, column-major: element (i, c) at `c * m + i`.
-    binv: Vec<f64>,
-    basis: Vec<usize>,
+    pub(super) m: usize,
+    pub(super) cols: usize,
+    pub(super) inverse: BasisInverse,
+    pub(super) since_refactor: usize,
+    pub(super) basis: Vec<usize>,
     /// Row of α in the basis, if basic.
-    alpha_row: Option<usize>,
-    at: Vec<At>,
-    x: Vec<f64>,
-    /// Reduced costs of the LP's columns (valid in phase 2 while `d_valid`).
-    d: Vec<f64>,
-    d_valid: bool,
+    pub(super) alpha_row: Option<usize>,
+    /// Status of every variable (LP columns, then artificials).
+    pub(super) at: Vec<At>,
+    /// Values of the nonbasic variables; the basic ones' are in `xb` (and copied here by
+    /// [`Engine::sync_values`]).
+    pub(super) x: Vec<f64>,
+    /// Bounds of every variable (artificials: 0 and 0).
+    pub(super) lo: Vec<f64>,
+    pub(super) up: Vec<f64>,
+    /// Value and bounds of the basic variable of each row.
+    pub(super) xb: Vec<f64>,
+    pub(super) lb: Vec<f64>,
+    pub(super) ub: Vec<f64>,
+    /// 1 where a nonbasic LP column may rise (at its lower bound, or free), else 0.
+    pub(super) rise: Vec<f64>,
+    /// 1 where a nonbasic LP column may fall (at its upper bound, or free), else 0.
+    pub(super) fall: Vec<f64>,
+    /// Reduced costs of the LP's columns (of phase 2 while `d_valid`).
+    pub(super) d: Vec<f64>,
+    pub(super) d_valid: bool,
     /// Pivot row `e_rᵀ B⁻¹ A` over the LP's columns.
-    pivot_row: Vec<f64>,
-    w: Vec<f64>,
-    y: Vec<f64>,
+    pub(super) pivot_row: Vec<f64>,
+    /// `B⁻¹ a_q` of the entering column.
+    pub(super) w: Vec<f64>,
+    /// A row of `B⁻¹`, or duals.
+    pub(super) rho: Vec<f64>,
+    /// Phase-1 costs of the basic variables.
     cost: Vec<f64>,
-    work: Vec<f64>,
+    /// An m-vector of scratch space.
+    pub(super) work: Vec<f64>,
+    /// Pricing scores of the LP's columns.
+    score: Vec<f64>,
     ray: Vec<f64>,
     /// Devex reference weights of the LP's columns.
     devex: Vec<f64>,
-    /// Whether each LP column can move (its bounds differ).
-    movable: Vec<bool>,
-    /// Ratio-test candidates of the current iteration.
-    blocks: Vec<Block>,
+    /// Dual Devex weights of the rows.
+    pub(super) row_weights: Vec<f64>,
+    /// Breakpoints of the dual ratio test.
+    pub(super) breakpoints: Vec<Breakpoint>,
     /// The basic values are within their bounds (checked since they were last recomputed).
-    known_feasible: bool,
+    pub(super) known_feasible: bool,
     /// Run the AVX2 + FMA build.
     avx2: bool,
     /// The LP's data changed since `B⁻¹` was computed (a new candidate of the same shape).
     stale_inverse: bool,
-    since_refactor: usize,
     has_basis: bool,
-    counters: EngineCounters,
+    /// The crash basis of the current LP data, once computed.
+    crash: Option<FactoredBasis>,
+    pub(super) counters: EngineCounters,
 }
 
 impl Engine {
@@ -130,41 +162,59 @@ impl Engine {
     pub fn new(lp: &StandardLp) -> Self {
         let m = lp.rows;
         let n = lp.cols + lp.equality_rows;
-        Engine {
+        let mut engine = Engine {
             m,
             cols: lp.cols,
-            binv: vec![0.0; m * m],
+            inverse: BasisInverse::new(m),
+            since_refactor: 0,
             basis: vec![0; m],
             alpha_row: None,
             at: vec![At::Lower; n],
             x: vec![0.0; n],
+            lo: vec![0.0; n],
+            up: vec![0.0; n],
+            xb: vec![0.0; m],
+            lb: vec![0.0; m],
+            ub: vec![0.0; m],
+            rise: vec![0.0; lp.cols],
+            fall: vec![0.0; lp.cols],
             d: vec![0.0; lp.cols],
             d_valid: false,
             pivot_row: vec![0.0; lp.cols],
             w: vec![0.0; m],
-            y: vec![0.0; m],
+            rho: vec![0.0; m],
             cost: vec![0.0; m],
-            work: vec![0.0; 2 * m * m],
+            work: vec![0.0; m],
+            score: vec![0.0; lp.cols],
             ray: vec![0.0; n],
             devex: vec![1.0; lp.cols],
-            movable: (0..lp.cols).map(|j| lp.lower[j] != lp.upper[j]).collect(),
-            blocks: Vec::with_capacity(m),
+            row_weights: vec![1.0; m],
+            breakpoints: Vec::with_capacity(lp.cols),
             known_feasible: false,
             avx2: has_avx2_fma(),
             stale_inverse: false,
-            since_refactor: 0,
             has_basis: false,
+            crash: None,
             counters: EngineCounters::default(),
-        }
+        };
+        engine.copy_bounds(lp);
+        engine
+    }
+
+    fn copy_bounds(&mut self, lp: &StandardLp) {
+        self.lo[..self.cols].copy_from_slice(&lp.lower);
+        self.up[..self.cols].copy_from_slice(&lp.upper);
     }
 
     /// Keeps the basis for an LP of the same shape whose data changed (a neighbouring grasp):
     /// nonbasic variables move to their (possibly new) bounds and the next warm start
     /// recomputes `B⁻¹`.
     pub fn data_changed(&mut self, lp: &StandardLp) {
+        self.copy_bounds(lp);
         self.stale_inverse = true;
+        self.crash = None;
         for j in 0..self.cols {
-            let (l, u) = (lp.lower[j], lp.upper[j]);
+            let (l, u) = (self.lo[j], self.up[j]);
             let (at, v) = match self.at[j] {
                 At::Basic => continue,
                 At::Upper if u.is_finite() => (At::Upper, u),
@@ -172,10 +222,9 @@ impl Engine {
                 _ if u.is_finite() => (At::Upper, u),
                 _ => (At::Zero, 0.0),
             };
-            self.at[j] = at;
             self.x[j] = v;
+            self.set_nonbasic(j, at);
         }
-        self.movable = (0..lp.cols).map(|j| lp.lower[j] != lp.upper[j]).collect();
     }
 
     /// Copies the current basis into `snapshot` (reusing its vectors).
@@ -186,15 +235,46 @@ impl Engine {
         snapshot.alpha_row = self.alpha_row;
     }
 
-    /// Takes up a saved basis (of an LP of this shape, maybe with other data) as the next warm
-    /// start; `B⁻¹` is recomputed then.
-    pub fn restore_basis(&mut self, snapshot: &BasisSnapshot, lp: &StandardLp) {
+    /// Copies the current basis and its inverse into `saved` (reusing its vectors).
+    pub fn save_factored(&self, saved: &mut FactoredBasis) {
+        self.save_basis(&mut saved.snapshot);
+        saved.inverse.clear();
+        saved.inverse.extend_from_slice(self.inverse.entries());
+        saved.since_refactor = self.since_refactor;
+    }
+
+    fn load_snapshot(&mut self, snapshot: &BasisSnapshot) {
         self.basis.clone_from(&snapshot.basis);
         self.at.clone_from(&snapshot.at);
         self.x.clone_from(&snapshot.x);
         self.alpha_row = snapshot.alpha_row;
         self.has_basis = true;
+        for j in 0..self.cols {
+            self.set_nonbasic(j, self.at[j]);
+        }
+        for r in 0..self.m {
+            let j = self.basis[r];
+            self.set_basic(r, j, self.x[j]);
+        }
+        self.devex.iter_mut().for_each(|g| *g = 1.0);
+        self.row_weights.iter_mut().for_each(|g| *g = 1.0);
+        self.d_valid = false;
+        self.known_feasible = false;
+    }
+
+    /// Takes up a saved basis (of an LP of this shape, maybe with other data) as the next warm
+    /// start; `B⁻¹` is recomputed then.
+    pub fn restore_basis(&mut self, snapshot: &BasisSnapshot, lp: &StandardLp) {
+        self.load_snapshot(snapshot);
         self.data_changed(lp);
+    }
+
+    /// Takes up a basis saved with its inverse for the current LP data as the next warm start.
+    pub fn restore_factored(&mut self, saved: &FactoredBasis) {
+        self.load_snapshot(&saved.snapshot);
+        self.inverse.set_entries(&saved.inverse);
+        self.since_refactor = saved.since_refactor;
+        self.stale_inverse = false;
     }
 
     /// Forgets the basis: the next start is cold.
@@ -222,129 +302,89 @@ impl Engine {
         &self.ray[..self.cols]
     }
 
+    /// The duals of the six wrench rows, `y_w = −(row of B⁻¹ at α)[0..6]`, when α is basic. At
+    /// an optimum for direction `s` they satisfy `y_w·s = 1`.
+    pub fn wrench_duals(&self) -> Option<[f64; 6]> {
+        let r = self.alpha_row?;
+        let m = self.m;
+        let entries = self.inverse.entries();
+        Some(std::array::from_fn(|c| -entries[c * m + r]))
+    }
+
+    /// Marks nonbasic LP column `j` as sitting `at` (its value already set), and what pricing
+    /// may do with it.
     #[inline(always)]
-    fn bounds(&self, lp: &StandardLp, j: usize) -> (f64, f64) {
+    pub(super) fn set_nonbasic(&mut self, j: usize, at: At) {
+        self.at[j] = at;
         if j < self.cols {
-            (lp.lower[j], lp.upper[j])
-        } else {
-            (0.0, 0.0)
+            let movable = self.lo[j] != self.up[j];
+            let (rise, fall) = match at {
+                At::Lower => (movable, false),
+                At::Upper => (false, movable),
+                At::Zero => (true, true),
+                At::Basic => (false, false),
+            };
+            self.rise[j] = f64::from(u8::from(rise));
+            self.fall[j] = f64::from(u8::from(fall));
         }
     }
 
+    /// Makes `j` the basic variable of row `r` with value `value`.
     #[inline(always)]
-    fn set_basic(&mut self, row: usize, j: usize) {
-        self.basis[row] = j;
-        self.at[j] = At::Basic;
+    pub(super) fn set_basic(&mut self, r: usize, j: usize, value: f64) {
+        self.basis[r] = j;
+        self.set_nonbasic(j, At::Basic);
+        self.xb[r] = value;
+        self.lb[r] = self.lo[j];
+        self.ub[r] = self.up[j];
         if j == ALPHA {
-            self.alpha_row = Some(row);
+            self.alpha_row = Some(r);
+        }
+    }
+
+    /// Copies the basic values into `x`.
+    fn sync_values(&mut self) {
+        for r in 0..self.m {
+            self.x[self.basis[r]] = self.xb[r];
         }
     }
 
     /// `w = B⁻¹ a_j`.
     #[inline(always)]
-    fn ftran(&mut self, lp: &StandardLp, j: usize) {
-        let m = self.m;
-        self.w.iter_mut().for_each(|v| *v = 0.0);
+    pub(super) fn ftran(&mut self, lp: &StandardLp, j: usize) {
         if j < self.cols {
             let (rows, vals) = lp.column(j);
-            for (&r, &v) in rows.iter().zip(vals) {
-                axpy(v, &self.binv[r * m..(r + 1) * m], &mut self.w);
-            }
+            self.inverse.ftran(rows, vals, &mut self.w);
         } else {
-            let r = j - self.cols;
-            self.w.copy_from_slice(&self.binv[r * m..(r + 1) * m]);
+            self.w.copy_from_slice(self.inverse.column(j - self.cols));
         }
     }
 
-    /// Replaces the basis column at row `r` by the column whose `B⁻¹`-image is in `w`:
-    /// `B⁻¹ ← E B⁻¹` with `E` the identity whose column r is `(−w_i / w_r, …, 1 / w_r, …)`.
-    #[inline(always)]
-    fn eta_update(&mut self, r: usize) {
-        let m = self.m;
-        let inv = 1.0 / self.w[r];
-        for col in self.binv.chunks_exact_mut(m) {
-            let f = col[r] * inv;
-            if f != 0.0 {
-                axpy(-f, &self.w, col);
-            }
-            col[r] = f;
-        }
-        self.since_refactor += 1;
-    }
-
-    /// Recomputes `B⁻¹` from the basis by Gauss–Jordan elimination with partial pivoting.
-    /// Returns false if the basis is numerically singular.
+    /// Recomputes `B⁻¹` from the basis. Returns false if the basis is numerically singular.
     #[inline(always)]
     fn refactor(&mut self, lp: &StandardLp) -> bool {
-        let m = self.m;
         self.counters.refactorizations += 1;
         self.since_refactor = 0;
         self.d_valid = false;
-        // work[..m*m]: [B | I] eliminated in place, row-major, B in the first block.
-        let (b, inv) = self.work.split_at_mut(m * m);
-        inv.iter_mut().for_each(|v| *v = 0.0);
-        b.iter_mut().for_each(|v| *v = 0.0);
-        for (i, &j) in self.basis.iter().enumerate() {
-            if j < self.cols {
+        let (basis, cols) = (&self.basis, self.cols);
+        self.inverse.invert(|i, col| {
+            let j = basis[i];
+            if j < cols {
                 let (rows, vals) = lp.column(j);
                 for (&r, &v) in rows.iter().zip(vals) {
-                    b[r * m + i] = v;
+                    col[r] = v;
                 }
             } else {
-                b[(j - self.cols) * m + i] = 1.0;
+                col[j - cols] = 1.0;
             }
-            inv[i * m + i] = 1.0;
-        }
-        let scale = b.iter().fold(0.0f64, |s, v| s.max(v.abs())).max(1e-300);
-        for k in 0..m {
-            let p = (k..m)
-                .max_by(|&a, &c| b[a * m + k].abs().total_cmp(&b[c * m + k].abs()))
-                .unwrap_or(k);
-            let pivot = b[p * m + k];
-            if pivot.abs() <= 1e-12 * scale {
-                return false;
-            }
-            if p != k {
-                for c in 0..m {
-                    b.swap(k * m + c, p * m + c);
-                    inv.swap(k * m + c, p * m + c);
-                }
-            }
-            let d = 1.0 / pivot;
-            b[k * m..(k + 1) * m].iter_mut().for_each(|v| *v *= d);
-            inv[k * m..(k + 1) * m].iter_mut().for_each(|v| *v *= d);
-            for r in 0..m {
-                let f = b[r * m + k];
-                if r == k || f == 0.0 {
-                    continue;
-                }
-                let (lo, hi) = (r.min(k), r.max(k));
-                for block in [&mut *b, &mut *inv] {
-                    let (head, tail) = block.split_at_mut(hi * m);
-                    let (target, source) = if r < k {
-                        (&mut head[lo * m..(lo + 1) * m], &tail[..m])
-                    } else {
-                        (&mut tail[..m], &head[lo * m..(lo + 1) * m])
-                    };
-                    axpy(-f, source, target);
-                }
-            }
-        }
-        // inv is B⁻¹ row-major; store it column-major.
-        for i in 0..m {
-            for c in 0..m {
-                self.binv[c * m + i] = inv[i * m + c];
-            }
-        }
-        true
+        })
     }
 
     /// `x_B = B⁻¹ (b − N x_N)`.
     #[inline(always)]
-    fn compute_basic_values(&mut self, lp: &StandardLp) {
-        let m = self.m;
+    pub(super) fn compute_basic_values(&mut self, lp: &StandardLp) {
         self.known_feasible = false;
-        self.work[..m].copy_from_slice(&lp.b);
+        self.work.copy_from_slice(&lp.b);
         for j in 0..self.cols {
             let xj = self.x[j];
             if xj != 0.0 && self.at[j] != At::Basic {
@@ -354,59 +394,77 @@ impl Engine {
                 }
             }
         }
-        for i in 0..m {
-            self.x[self.basis[i]] = 0.0;
+        self.inverse.ftran_dense(&self.work, &mut self.xb);
+    }
+
+    /// Starts from the crash basis of [`super::crash`] (computed once per LP data), every
+    /// nonbasic variable at its bound nearest 0 (free ones at 0).
+    pub fn cold_start(&mut self, lp: &StandardLp) {
+        self.counters.cold_starts += 1;
+        if self.crash.is_none() {
+            self.build_crash(lp);
         }
-        for c in 0..m {
-            let v = self.work[c];
-            if v != 0.0 {
-                for i in 0..m {
-                    self.x[self.basis[i]] += self.binv[c * m + i] * v;
-                }
-            }
+        if let Some(crash) = self.crash.take() {
+            self.restore_factored(&crash);
+            self.crash = Some(crash);
         }
     }
 
-    /// Starts from the basis of artificials (equality rows) and slacks (inequality rows), every
-    /// other variable at its bound nearest 0 (free ones at 0).
-    pub fn cold_start(&mut self, lp: &StandardLp) {
-        self.counters.cold_starts += 1;
-        let m = self.m;
-        for j in 0..self.cols {
-            let (l, u) = (lp.lower[j], lp.upper[j]);
-            let (at, v) = if l.is_finite() && (l.abs() <= u.abs() || !u.is_finite()) {
-                (At::Lower, l)
-            } else if u.is_finite() {
-                (At::Upper, u)
-            } else {
-                (At::Zero, 0.0)
-            };
-            self.at[j] = at;
-            self.x[j] = v;
+    /// Where a nonbasic variable starts cold: at its bound nearest 0 (free ones at 0).
+    fn cold_place(&self, j: usize) -> (At, f64) {
+        let (l, u) = (self.lo[j], self.up[j]);
+        if l.is_finite() && (l.abs() <= u.abs() || !u.is_finite()) {
+            (At::Lower, l)
+        } else if u.is_finite() {
+            (At::Upper, u)
+        } else {
+            (At::Zero, 0.0)
         }
-        for j in self.cols..self.cols + lp.equality_rows {
-            self.at[j] = At::Lower;
-            self.x[j] = 0.0;
+    }
+
+    /// The unit column of row `r`: its artificial (equality rows) or its slack.
+    fn unit_column(&self, lp: &StandardLp, r: usize) -> usize {
+        if r < lp.equality_rows {
+            self.cols + r
+        } else {
+            lp.cols - (self.m - lp.equality_rows) + (r - lp.equality_rows)
+        }
+    }
+
+    /// Sets up the crash basis and keeps it (with its inverse and basic values) in `crash`.
+    fn build_crash(&mut self, lp: &StandardLp) {
+        for j in 0..self.cols + lp.equality_rows {
+            let (at, v) = self.cold_place(j);
+            self.x[j] = v;
+            self.set_nonbasic(j, at);
         }
         self.alpha_row = None;
-        let slack0 = lp.cols - (m - lp.equality_rows);
-        for r in 0..m {
-            let j = if r < lp.equality_rows {
-                self.cols + r
-            } else {
-                slack0 + r - lp.equality_rows
-            };
-            self.set_basic(r, j);
+        for r in 0..self.m {
+            self.set_basic(r, self.unit_column(lp, r), 0.0);
         }
-        self.binv.iter_mut().for_each(|v| *v = 0.0);
-        for r in 0..m {
-            self.binv[r * m + r] = 1.0;
+        let crashed = super::crash::activation_columns(lp, &self.lo, &self.up);
+        for &(r, j) in &crashed {
+            self.set_nonbasic(self.basis[r], At::Lower);
+            self.set_basic(r, j, 0.0);
         }
-        self.devex.iter_mut().for_each(|g| *g = 1.0);
+        self.inverse.set_identity();
+        if !crashed.is_empty() && !self.refactor(lp) {
+            // A singular crash (not expected: its pivots are chosen by size) falls back to the
+            // basis of unit columns.
+            for &(r, j) in &crashed {
+                let (at, _) = self.cold_place(j);
+                self.set_nonbasic(j, at);
+                self.set_basic(r, self.unit_column(lp, r), 0.0);
+            }
+            self.inverse.set_identity();
+        }
         self.since_refactor = 0;
-        self.d_valid = false;
         self.has_basis = true;
         self.compute_basic_values(lp);
+        self.sync_values();
+        let mut crash = FactoredBasis::default();
+        self.save_factored(&mut crash);
+        self.crash = Some(crash);
     }
 
     /// Prepares a warm start after the α column of `lp` changed: the basis is kept, `B⁻¹` is
@@ -426,7 +484,8 @@ impl Engine {
             self.ftran(lp, ALPHA);
             let wmax = self.w.iter().fold(0.0f64, |s, v| s.max(v.abs()));
             if self.w[r].abs() > 1e-7 * wmax.max(1.0) {
-                self.eta_update(r);
+                self.inverse.eta_update(r, &self.w);
+                self.since_refactor += 1;
             } else if !self.refactor(lp) {
                 return self.cold_start(lp);
             }
@@ -434,43 +493,37 @@ impl Engine {
         self.compute_basic_values(lp);
     }
 
-    /// Phase-1 costs of the basic variables (into `self.cost`); true if any is infeasible.
+    /// Phase-1 costs of the basic variables (into `cost`); true if any is infeasible.
     #[inline(always)]
-    fn phase_one_costs(&mut self, lp: &StandardLp) -> bool {
-        let mut any = false;
-        for i in 0..self.m {
-            let j = self.basis[i];
-            let (l, u) = self.bounds(lp, j);
-            let xj = self.x[j];
-            self.cost[i] = if xj < l - TOL_PRIMAL * (1.0 + l.abs()) {
-                any = true;
+    fn phase_one_costs(&mut self) -> bool {
+        let mut any = 0.0f64;
+        for (((c, &x), &l), &u) in self.cost.iter_mut().zip(&self.xb).zip(&self.lb).zip(&self.ub) {
+            let below = x < l - TOL_PRIMAL * (1.0 + l.abs());
+            let above = x > u + TOL_PRIMAL * (1.0 + u.abs());
+            *c = if below {
                 -1.0
-            } else if xj > u + TOL_PRIMAL * (1.0 + u.abs()) {
-                any = true;
+            } else if above {
                 1.0
             } else {
                 0.0
             };
+            any += c.abs();
         }
-        any
+        any > 0.0
     }
 
     /// Recomputes the reduced costs `d = c − Aᵀ y` from the duals of the current phase.
     #[inline(always)]
-    fn price_from_scratch(&mut self, lp: &StandardLp, phase1: bool) {
-        let m = self.m;
+    pub(super) fn price_from_scratch(&mut self, lp: &StandardLp, phase1: bool) {
         if phase1 {
-            for c in 0..m {
-                self.y[c] = dot(&self.binv[c * m..(c + 1) * m], &self.cost);
-            }
+            self.inverse.btran(&self.cost, &mut self.rho);
         } else if let Some(r) = self.alpha_row {
-            for c in 0..m {
-                self.y[c] = -self.binv[c * m + r];
-            }
+            self.inverse.row(r, &mut self.rho);
+            self.rho.iter_mut().for_each(|v| *v = -*v);
         } else {
-            self.y.iter_mut().for_each(|v| *v = 0.0);
+            self.rho.iter_mut().for_each(|v| *v = 0.0);
         }
-        lp.transposed_product(&self.y, &mut self.d);
+        lp.transposed_product(&self.rho, &mut self.d);
         self.d.iter_mut().for_each(|v| *v = -*v);
         if !phase1 {
             self.d[ALPHA] -= 1.0;
@@ -479,36 +532,33 @@ impl Engine {
     }
 
     /// The entering column and its direction of motion, by Devex (or, in `bland` mode, the
-    /// first eligible column).
+    /// first eligible column): the largest `v_j²/γ_j` with `v_j = max(−d_j rise_j, d_j fall_j)`
+    /// above the dual tolerance.
     #[inline(always)]
-    fn choose_entering(&self, bland: bool) -> Option<(usize, f64)> {
-        let mut entering = None;
-        let mut best = 0.0;
-        let columns = self.at[..self.cols]
-            .iter()
-            .zip(&self.movable)
+    fn choose_entering(&mut self, bland: bool) -> Option<(usize, f64)> {
+        let columns = self
+            .score
+            .iter_mut()
             .zip(&self.d)
+            .zip(&self.rise)
+            .zip(&self.fall)
             .zip(&self.devex);
-        for (j, (((&at, &movable), &d), &g)) in columns.enumerate() {
-            let dir = match at {
-                At::Lower if d < -TOL_DUAL => 1.0,
-                At::Upper if d > TOL_DUAL => -1.0,
-                At::Zero if d.abs() > TOL_DUAL => -d.signum(),
-                _ => continue,
-            };
-            if !movable {
-                continue;
-            }
-            if bland {
-                return Some((j, dir));
-            }
-            let score = d * d / g;
-            if score > best {
-                best = score;
-                entering = Some((j, dir));
-            }
+        for ((((score, &d), &rise), &fall), &g) in columns {
+            let (up, down) = (-d * rise, d * fall);
+            let v = if up > down { up } else { down };
+            *score = if v > TOL_DUAL { v * v / g } else { 0.0 };
         }
-        entering
+        let q = if bland {
+            self.score.iter().position(|&s| s > 0.0)
+        } else {
+            argmax_positive(&self.score)
+        }?;
+        let dir = if -self.d[q] * self.rise[q] > self.d[q] * self.fall[q] {
+            1.0
+        } else {
+            -1.0
+        };
+        Some((q, dir))
     }
 
     /// Runs the simplex from the current basis (after [`Engine::cold_start`] or
@@ -530,17 +580,49 @@ impl Engine {
 
     #[inline(always)]
     fn run_body(&mut self, lp: &StandardLp, max_iterations: usize) -> EngineOutcome {
-        let m = self.m;
-        let degenerate_limit = 2 * m + 20;
+        let mut iterations = 0;
+        if self.dual_feasible_start(lp) {
+            let limit = max_iterations.min(4 * self.m + 50);
+            self.dual_phase(lp, limit, &mut iterations);
+        }
+        let outcome = self.primal(lp, max_iterations, &mut iterations);
+        self.end(outcome)
+    }
+
+    fn end(&mut self, outcome: EngineOutcome) -> EngineOutcome {
+        self.sync_values();
+        outcome
+    }
+
+    /// Recomputes `B⁻¹` and the basic values when due; false if the basis became singular.
+    #[inline(always)]
+    pub(super) fn refactor_if_due(&mut self, lp: &StandardLp) -> bool {
+        if self.since_refactor < REFACTOR_INTERVAL {
+            return true;
+        }
+        if !self.refactor(lp) {
+            return false;
+        }
+        self.compute_basic_values(lp);
+        true
+    }
+
+    /// The primal simplex (composite phase 1, then phase 2) from the current basis.
+    #[inline(always)]
+    fn primal(
+        &mut self,
+        lp: &StandardLp,
+        max_iterations: usize,
+        iterations: &mut usize,
+    ) -> EngineOutcome {
+        let degenerate_limit = 2 * self.m + 20;
         let mut degenerate = 0;
-        for _ in 0..max_iterations {
-            if self.since_refactor >= REFACTOR_INTERVAL {
-                if !self.refactor(lp) {
-                    return EngineOutcome::Failed;
-                }
-                self.compute_basic_values(lp);
+        while *iterations < max_iterations {
+            *iterations += 1;
+            if !self.refactor_if_due(lp) {
+                return EngineOutcome::Failed;
             }
-            let phase1 = !self.known_feasible && self.phase_one_costs(lp);
+            let phase1 = !self.known_feasible && self.phase_one_costs();
             self.known_feasible = !phase1;
             if phase1 || !self.d_valid {
                 self.price_from_scratch(lp, phase1);
@@ -554,19 +636,19 @@ impl Engine {
                 };
             };
             self.ftran(lp, q);
-            let (lq, uq) = self.bounds(lp, q);
+            let (lq, uq) = (self.lo[q], self.up[q]);
             let flip = uq - lq; // +∞ unless both bounds are finite
-            match self.ratio_test(lp, dir, phase1, flip, bland) {
+            match self.primal_ratio_test(dir, phase1, flip, bland) {
                 None if flip.is_finite() => {
                     // The entering variable reaches its other bound first.
-                    self.step(q, dir, flip);
+                    axpy(-dir * flip, &self.w, &mut self.xb);
                     let (target, at) = if dir > 0.0 {
                         (uq, At::Upper)
                     } else {
                         (lq, At::Lower)
                     };
                     self.x[q] = target;
-                    self.at[q] = at;
+                    self.set_nonbasic(q, at);
                     self.counters.flips += 1;
                     degenerate = 0;
                 }
@@ -576,121 +658,143 @@ impl Engine {
                     }
                     self.ray.iter_mut().for_each(|v| *v = 0.0);
                     self.ray[q] = dir;
-                    for i in 0..m {
+                    for i in 0..self.m {
                         self.ray[self.basis[i]] = -dir * self.w[i];
                     }
                     return EngineOutcome::Unbounded;
                 }
-                Some(block) => {
-                    let step = block.step.max(0.0);
+                Some((r, step, to_upper)) => {
+                    let step = step.max(0.0);
                     degenerate = if step <= TOL_PRIMAL {
                         degenerate + 1
                     } else {
                         0
                     };
-                    self.step(q, dir, step);
-                    let r = block.row;
+                    axpy(-dir * step, &self.w, &mut self.xb);
                     let out = self.basis[r];
-                    let (lo, uo) = self.bounds(lp, out);
-                    if block.to_upper && lo != uo {
-                        self.x[out] = uo;
-                        self.at[out] = At::Upper;
-                    } else {
-                        self.x[out] = if block.to_upper { uo } else { lo };
-                        self.at[out] = At::Lower;
-                    }
-                    if out == ALPHA {
-                        self.alpha_row = None;
-                    }
+                    let (lo, uo) = (self.lo[out], self.up[out]);
+                    let (value, at) = match (to_upper, lo != uo) {
+                        (true, true) => (uo, At::Upper),
+                        (true, false) => (uo, At::Lower),
+                        (false, _) => (lo, At::Lower),
+                    };
                     self.compute_pivot_row(lp, r);
-                    self.apply_pivot_row(q, out, r);
+                    let entering_value = self.x[q] + dir * step;
+                    self.pivot(q, r, entering_value, value, at);
                     self.d_valid = self.d_valid && !phase1;
-                    self.set_basic(r, q);
-                    self.eta_update(r);
-                    self.counters.pivots += 1;
                 }
             }
         }
         EngineOutcome::Failed
     }
 
+    /// The step of row `i` towards the bound it meets when its basic variable changes at rate
+    /// `delta` per unit step of the entering variable: `(slack, to_upper)`, or `None` if it
+    /// never blocks. `c` is its phase-1 cost: a variable outside its bounds is limited by the
+    /// bound it violates (reaching it makes the variable feasible) and unlimited when moving
+    /// away from it.
+    #[inline(always)]
+    fn row_slack(&self, i: usize, delta: f64, c: f64) -> Option<(f64, bool)> {
+        let (x, l, u) = (self.xb[i], self.lb[i], self.ub[i]);
+        let (slack, to_upper) = if c < 0.0 {
+            (delta > 0.0).then_some((l - x, false))?
+        } else if c > 0.0 {
+            (delta < 0.0).then_some((x - u, true))?
+        } else if delta < 0.0 {
+            (x - l, false)
+        } else {
+            (u - x, true)
+        };
+        slack.is_finite().then_some((slack, to_upper))
+    }
+
     /// Harris' ratio test: pass 1 finds the largest step with bounds relaxed by the tolerance;
     /// pass 2 takes, among the rows that block within it, the largest pivot (in `bland` mode the
     /// smallest variable index). `None` if nothing blocks before the entering variable's own
-    /// bound flip (or at all).
+    /// bound flip (or at all); else `(row, step, whether it leaves at its upper bound)`.
     #[inline(always)]
-    fn ratio_test(
-        &mut self,
-        lp: &StandardLp,
+    fn primal_ratio_test(
+        &self,
         dir: f64,
         phase1: bool,
         flip: f64,
         bland: bool,
-    ) -> Option<Block> {
+    ) -> Option<(usize, f64, bool)> {
+        let cost = |i: usize| if phase1 { self.cost[i] } else { 0.0 };
         let mut theta_max = f64::INFINITY;
-        let mut blocks = std::mem::take(&mut self.blocks);
-        blocks.clear();
         for i in 0..self.m {
-            if let Some(b) = self.blocking(lp, i, dir, phase1) {
-                let tol = TOL_PRIMAL * (1.0 + self.x[self.basis[i]].abs());
-                theta_max = theta_max.min(b.step + tol / b.rate);
-                blocks.push(b);
+            let delta = -dir * self.w[i];
+            if delta.abs() <= TOL_PIVOT {
+                continue;
+            }
+            if let Some((slack, _)) = self.row_slack(i, delta, cost(i)) {
+                let tol = TOL_PRIMAL * (1.0 + self.xb[i].abs());
+                theta_max = theta_max.min((slack + tol) / delta.abs());
             }
         }
-        let mut leave: Option<Block> = None;
-        if flip > theta_max {
-            for &b in blocks.iter().filter(|b| b.step <= theta_max) {
-                let better = match leave {
-                    None => true,
-                    Some(k) if bland => self.basis[b.row] < self.basis[k.row],
-                    Some(k) => b.rate > k.rate,
-                };
-                if better {
-                    leave = Some(b);
-                }
+        if flip <= theta_max {
+            return None;
+        }
+        let mut leave: Option<(usize, f64, bool)> = None;
+        let mut best_rate = 0.0;
+        for i in 0..self.m {
+            let delta = -dir * self.w[i];
+            if delta.abs() <= TOL_PIVOT {
+                continue;
+            }
+            let Some((slack, to_upper)) = self.row_slack(i, delta, cost(i)) else {
+                continue;
+            };
+            let (step, rate) = (slack / delta.abs(), delta.abs());
+            if step > theta_max {
+                continue;
+            }
+            let better = match leave {
+                None => true,
+                Some((k, _, _)) if bland => self.basis[i] < self.basis[k],
+                Some(_) => rate > best_rate,
+            };
+            if better {
+                leave = Some((i, step, to_upper));
+                best_rate = rate;
             }
         }
-        self.blocks = blocks;
         leave
     }
 
     /// The pivot row `α_r = e_rᵀ B⁻¹ A` over the LP's columns, into `pivot_row`.
     #[inline(always)]
-    fn compute_pivot_row(&mut self, lp: &StandardLp, r: usize) {
-        let m = self.m;
-        for c in 0..m {
-            self.y[c] = self.binv[c * m + r];
-        }
-        lp.transposed_product(&self.y, &mut self.pivot_row);
+    pub(super) fn compute_pivot_row(&mut self, lp: &StandardLp, r: usize) {
+        self.inverse.row(r, &mut self.rho);
+        lp.transposed_product(&self.rho, &mut self.pivot_row);
     }
 
-    /// Devex weights and reduced costs after `q` enters at row `r` and `out` leaves, from the
-    /// pivot row `α_r` (in `pivot_row`, pivot `α_rq = w_r`):
+    /// `q` enters at row `r` with value `entering_value`; the leaving variable goes to `value`,
+    /// sitting `at`. Needs the pivot row (in `pivot_row`) and `w = B⁻¹ a_q`, both for the
+    /// current basis.
+    ///
+    /// Devex weights and reduced costs follow from the pivot row (pivot `α_rq = w_r`):
     /// `γ_j ← max(γ_j, (α_rj/α_rq)² γ_q)`, `γ_out = max(γ_q/α_rq², 1)` and
-    /// `d ← d − (d_q/α_rq) α_r` (so `d_q = 0` and `d_out = −d_q/α_rq`).
+    /// `d ← d − (d_q/α_rq) α_r` (so `d_q = 0` and `d_out = −d_q/α_rq`). The loop runs over every
+    /// column: a basic column's entries are never read before it leaves, when they are set.
     #[inline(always)]
-    fn apply_pivot_row(&mut self, q: usize, out: usize, r: usize) {
+    pub(super) fn pivot(&mut self, q: usize, r: usize, entering_value: f64, value: f64, at: At) {
+        let out = self.basis[r];
         let pivot = self.w[r];
         let gq = self.devex[q];
         let theta = self.d[q] / pivot;
         let inv_pivot = 1.0 / pivot;
-        let mut reset = false;
-        let columns = self
-            .pivot_row
-            .iter()
-            .zip(&self.at)
-            .zip(&mut self.devex)
-            .zip(&mut self.d);
-        for (((&arj, &at), g), d) in columns {
-            if arj == 0.0 || at == At::Basic {
-                continue;
-            }
+        let mut largest = 0.0f64;
+        let columns = self.pivot_row.iter().zip(&mut self.devex).zip(&mut self.d);
+        for ((&arj, g), d) in columns {
             let ratio = arj * inv_pivot;
             let candidate = ratio * ratio * gq;
-            if candidate > *g {
-                *g = candidate;
-                reset |= candidate > DEVEX_RESET;
-            }
+            *g = if candidate > *g { candidate } else { *g };
+            largest = if candidate > largest {
+                candidate
+            } else {
+                largest
+            };
             *d -= theta * arj;
         }
         if out < self.cols {
@@ -698,66 +802,18 @@ impl Engine {
             self.d[out] = -theta;
         }
         self.d[q] = 0.0;
-        if reset {
+        if largest > DEVEX_RESET {
             self.devex.iter_mut().for_each(|g| *g = 1.0);
         }
-    }
-
-    /// Moves the entering variable `q` by `dir · t` and the basic variables accordingly.
-    #[inline(always)]
-    fn step(&mut self, q: usize, dir: f64, t: f64) {
-        if t == 0.0 {
-            return;
+        self.x[out] = value;
+        self.set_nonbasic(out, at);
+        if out == ALPHA {
+            self.alpha_row = None;
         }
-        self.x[q] += dir * t;
-        for i in 0..self.m {
-            self.x[self.basis[i]] -= dir * t * self.w[i];
-        }
-    }
-
-    /// Whether basic row `i` limits a move of the entering variable in direction `dir`: the
-    /// step to the bound it would reach, the rate at which it approaches it, and whether that
-    /// bound is the upper one.
-    ///
-    /// In phase 1 a variable outside its bounds is limited by the bound it violates (reaching
-    /// it makes the variable feasible) and unlimited when moving away from it.
-    #[inline(always)]
-    fn blocking(&self, lp: &StandardLp, i: usize, dir: f64, phase1: bool) -> Option<Block> {
-        let delta = -dir * self.w[i];
-        if delta.abs() <= TOL_PIVOT {
-            return None;
-        }
-        let j = self.basis[i];
-        let (l, u) = self.bounds(lp, j);
-        let xj = self.x[j];
-        let (slack, to_upper) = if phase1 && xj < l - TOL_PRIMAL * (1.0 + l.abs()) {
-            if delta < 0.0 {
-                return None;
-            }
-            (l - xj, false)
-        } else if phase1 && xj > u + TOL_PRIMAL * (1.0 + u.abs()) {
-            if delta > 0.0 {
-                return None;
-            }
-            (xj - u, true)
-        } else if delta < 0.0 {
-            if !l.is_finite() {
-                return None;
-            }
-            (xj - l, false)
-        } else {
-            if !u.is_finite() {
-                return None;
-            }
-            (u - xj, true)
-        };
-        let rate = delta.abs();
-        Some(Block {
-            row: i,
-            step: slack / rate,
-            rate,
-            to_upper,
-        })
+        self.set_basic(r, q, entering_value);
+        self.inverse.eta_update(r, &self.w);
+        self.since_refactor += 1;
+        self.counters.pivots += 1;
     }
 
     /// The relative duality gap of the current point, a certificate of optimality computed
@@ -769,33 +825,31 @@ impl Engine {
     /// at α) and the primal value `P = −α`, the gap `(P − D) / (1 + |P| + |D|)` is 0 at an exact
     /// optimum; a rounding-level gap proves the point optimal whatever path led to it.
     pub fn duality_gap(&mut self, lp: &StandardLp) -> f64 {
-        let m = self.m;
         match self.alpha_row {
             Some(r) => {
-                for c in 0..m {
-                    self.y[c] = -self.binv[c * m + r];
-                }
+                self.inverse.row(r, &mut self.rho);
+                self.rho.iter_mut().for_each(|v| *v = -*v);
             }
-            None => self.y.iter_mut().for_each(|v| *v = 0.0),
+            None => self.rho.iter_mut().for_each(|v| *v = 0.0),
         }
+        let y = &self.rho;
         let primal = -self.x[ALPHA];
-        let mut dual: f64 = lp.b.iter().zip(&self.y).map(|(b, y)| b * y).sum();
-        let scale = 1.0 + self.y.iter().fold(0.0f64, |s, v| s.max(v.abs()));
+        let mut dual: f64 = lp.b.iter().zip(y).map(|(b, y)| b * y).sum();
+        let scale = 1.0 + y.iter().fold(0.0f64, |s, v| s.max(v.abs()));
         for j in 0..self.cols + lp.equality_rows {
             let mut d = if j == ALPHA { -1.0 } else { 0.0 };
             if j < self.cols {
                 let (rows, vals) = lp.column(j);
                 for (&r, &v) in rows.iter().zip(vals) {
-                    d -= self.y[r] * v;
+                    d -= y[r] * v;
                 }
             } else {
-                d -= self.y[j - self.cols];
+                d -= y[j - self.cols];
             }
             if d.abs() <= TOL_DUAL * scale {
                 continue;
             }
-            let (l, u) = self.bounds(lp, j);
-            let bound = if d > 0.0 { l } else { u };
+            let bound = if d > 0.0 { self.lo[j] } else { self.up[j] };
             if !bound.is_finite() {
                 return f64::INFINITY;
             }
@@ -808,9 +862,10 @@ impl Engine {
     /// to `1 +` the magnitude of the terms involved.
     pub fn residual(&mut self, lp: &StandardLp) -> f64 {
         let m = self.m;
-        let (sum, mag) = self.work.split_at_mut(m);
+        let sum = &mut self.work;
+        let mag = &mut self.rho;
         sum.iter_mut().for_each(|v| *v = 0.0);
-        for (r, v) in mag[..m].iter_mut().enumerate() {
+        for (r, v) in mag.iter_mut().enumerate() {
             *v = 1.0 + lp.b[r].abs();
         }
         for j in 0..self.cols {
@@ -833,7 +888,7 @@ impl Engine {
             worst = worst.max((sum[r] + artificial - lp.b[r]).abs() / mag[r]);
         }
         for j in 0..self.cols + lp.equality_rows {
-            let (l, u) = self.bounds(lp, j);
+            let (l, u) = (self.lo[j], self.up[j]);
             let xj = self.x[j];
             worst = worst
                 .max((l - xj) / (1.0 + l.abs()))

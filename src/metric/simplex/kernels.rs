@@ -29,6 +29,29 @@ pub fn dot(x: &[f64], y: &[f64]) -> f64 {
     (s[0] + s[1]) + (s[2] + s[3]) + tail
 }
 
+/// The index of the first largest element of `x`, if that element is positive. The maximum is
+/// taken over four lanes so that the loop vectorises; the index is then found by a scan.
+#[inline(always)]
+pub fn argmax_positive(x: &[f64]) -> Option<usize> {
+    let mut lanes = [0.0f64; 4];
+    let chunks = x.chunks_exact(4);
+    let rest = chunks.remainder();
+    for c in chunks {
+        for k in 0..4 {
+            lanes[k] = if c[k] > lanes[k] { c[k] } else { lanes[k] };
+        }
+    }
+    let mut best = lanes[0].max(lanes[1]).max(lanes[2].max(lanes[3]));
+    for &v in rest {
+        best = if v > best { v } else { best };
+    }
+    if best > 0.0 {
+        x.iter().position(|&v| v == best)
+    } else {
+        None
+    }
+}
+
 /// Whether this processor runs the AVX2 + FMA build of the simplex.
 pub fn has_avx2_fma() -> bool {
     #[cfg(target_arch = "x86_64")]
@@ -56,5 +79,15 @@ mod tests {
         for (a, b) in y.iter().zip(&expected) {
             assert!((a - b).abs() < 1e-12);
         }
+    }
+
+    #[test]
+    fn argmax_finds_the_first_largest_positive_element() {
+        assert_eq!(argmax_positive(&[]), None);
+        assert_eq!(argmax_positive(&[0.0, -1.0, 0.0]), None);
+        let x = [0.5, 3.0, 1.0, 3.0, 0.0, 2.0, 7.0, 7.0, 1.0];
+        assert_eq!(argmax_positive(&x), Some(6));
+        assert_eq!(argmax_positive(&x[..6]), Some(1));
+        assert_eq!(argmax_positive(&x[..1]), Some(0));
     }
 }

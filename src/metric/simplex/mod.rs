@@ -2,14 +2,20 @@
 //!
 //! The direction LP is written with the pyramid in edge form (`f_j = Σ λ_k e_k`, `λ ≥ 0`) so that
 //! friction and activation limits are bounds, not rows; the only rows are the 6 wrench rows, the
-//! joint rows and one row per normal-force cap (two per soft contact). Between the task
-//! directions of a grasp only the α column changes: the optimal basis of one direction is the
-//! warm start of the next (one eta update of `B⁻¹` for the new column, then a composite phase 1
-//! repairs any infeasibility where it stands). Every optimum passes a residual check and a
-//! duality-gap certificate; a solve that fails them, or hits the iteration limit, is handed to
-//! clarabel and counted.
+//! joint rows and one row per normal-force cap (two per soft contact). A cold start begins at a
+//! crash basis of activation columns ([`crash`]). Between the task directions of a grasp only the
+//! α column changes: each direction starts from the kept optimal basis of an earlier direction
+//! that is dual feasible for it and closest to optimal ([`cache`]), updated by one eta step of
+//! `B⁻¹` for the new column, and the dual simplex with bound flipping ([`dual`]) restores primal
+//! feasibility; other starts are repaired where they stand by a composite primal phase 1. Every
+//! optimum passes a residual check and a duality-gap certificate; a solve that fails them, or
+//! hits the iteration limit, is handed to clarabel and counted.
 
+mod cache;
+mod crash;
+mod dual;
 mod engine;
+mod inverse;
 mod kernels;
 mod lp;
 
@@ -20,6 +26,7 @@ use super::parametrisation::PyramidForm;
 use super::problem::Problem;
 use super::solution::{unbounded_message, DirectionSolution, DirectionStatus, INFEASIBLE_MESSAGE};
 use super::DirectionSolver;
+use cache::OptimumCache;
 use engine::{BasisSnapshot, Engine, EngineOutcome};
 use lp::StandardLp;
 use nalgebra::Vector6;
@@ -36,10 +43,12 @@ pub struct SimplexStats {
     pub solves: usize,
     /// Solves that started from the previous optimal basis.
     pub warm_starts: usize,
-    /// Starts from the slack/artificial basis.
+    /// Starts from the crash basis.
     pub cold_starts: usize,
     /// Basis changes.
     pub pivots: usize,
+    /// Basis changes made by the dual simplex (included in `pivots`).
+    pub dual_pivots: usize,
     /// Bound flips without a basis change.
     pub flips: usize,
     /// Recomputations of the basis inverse.
@@ -64,6 +73,8 @@ pub struct SimplexSolver {
     problem: Problem,
     lp: StandardLp,
     engine: Engine,
+    /// Recent optimal bases of this grasp, the starts of later directions.
+    cache: OptimumCache,
     fallback: Option<ClarabelSolver>,
     fallbacks: usize,
     solves: usize,
@@ -89,6 +100,7 @@ impl SimplexSolver {
         Ok(SimplexSolver {
             problem: problem.clone(),
             iteration_limit: 50 * (lp.rows + lp.cols),
+            cache: OptimumCache::new(lp.rows),
             lp,
             engine,
             fallback: None,
@@ -111,6 +123,7 @@ impl SimplexSolver {
             warm_starts: self.warm_starts,
             cold_starts: c.cold_starts,
             pivots: c.pivots,
+            dual_pivots: c.dual_pivots,
             flips: c.flips,
             refactorizations: c.refactorizations,
             fallbacks: self.fallbacks,
@@ -138,16 +151,19 @@ impl SimplexSolver {
         self.version += 1;
         if same_shape && self.engine.has_basis() {
             self.engine.data_changed(&self.lp);
+            self.cache.clear();
         } else {
             self.engine = Engine::new(&self.lp);
+            self.cache = OptimumCache::new(self.lp.rows);
             self.slots.clear();
         }
         Ok(())
     }
 
-    /// Forgets the current basis: the next solve starts cold.
+    /// Forgets the current basis and the kept ones: the next solve starts cold.
     pub fn reset(&mut self) {
         self.engine.forget_basis();
+        self.cache.clear();
     }
 
     /// Caps the simplex iterations of one attempt (default `50 (rows + columns)`); a solve that
@@ -235,7 +251,7 @@ impl DirectionSolver for SimplexSolver {
             }
         }
         let (before, warm) = (self.engine.counters().pivots, self.engine.has_basis());
-        self.solve_direction_into(s, out);
+        self.solve_from(s, out, !restored);
         if warm && !restored {
             let pivots = (self.engine.counters().pivots - before) as f64;
             self.warm_pivots = 0.8 * self.warm_pivots + 0.2 * pivots;
@@ -250,11 +266,22 @@ impl DirectionSolver for SimplexSolver {
     }
 
     fn solve_direction_into(&mut self, s: &Vector6<f64>, out: &mut DirectionSolution) {
+        self.solve_from(s, out, true);
+    }
+}
+
+impl SimplexSolver {
+    /// Solves direction `s`: cold without a basis, else warm from the current basis or (with
+    /// `use_cache`) from the kept basis that suits `s` best.
+    fn solve_from(&mut self, s: &Vector6<f64>, out: &mut DirectionSolution, use_cache: bool) {
         self.solves += 1;
         self.lp.set_direction(s);
         let warm = self.engine.has_basis();
         if warm {
             self.warm_starts += 1;
+            if use_cache {
+                self.cache.start(&mut self.engine, s);
+            }
         }
         let mut outcome = self.attempt(!warm);
         // A non-optimal end from a warm basis is confirmed from a cold start.
@@ -263,7 +290,10 @@ impl DirectionSolver for SimplexSolver {
         }
         let layout = &self.lp.layout;
         match outcome {
-            EngineOutcome::Optimal => layout.write_optimum(self.engine.values(), out),
+            EngineOutcome::Optimal => {
+                layout.write_optimum(self.engine.values(), out);
+                self.cache.store(&self.engine, out.alpha.unwrap_or(0.0));
+            }
             EngineOutcome::Unbounded => {
                 layout.write_forces(self.engine.ray(), &mut self.ray_forces);
                 out.set_without_optimum(

@@ -1,0 +1,243 @@
+//! The dual simplex with a bound-flipping ratio test, for starts whose reduced costs already
+//! have the optimal signs.
+//!
+//! Between the directions of one grasp only α's column changes. If α is basic at row r, the new
+//! column's image `w = B⁻¹ a_α` gives the new basis inverse by one eta step, whose row r is the
+//! old one divided by `w_r`: the duals `y = −(row r of B⁻¹)` and every reduced cost
+//! `d_j = −a_jᵀ y` scale by `1/w_r`. With `w_r = y_w·s' > 0` (`y_w` the old wrench-row duals,
+//! `s'` the new direction) the old optimal basis stays dual feasible, and only primal
+//! feasibility is lost: the dual simplex's natural start.
+//!
+//! One iteration, for min `cᵀx`, `A x = b`, `l ≤ x ≤ u`, with `x_B = B⁻¹ (b − N x_N)`:
+//!
+//! 1. Leaving row `r`: the basic variable with the largest `δ_r² / β_r` (`δ_r` its bound
+//!    violation, `β_r` a dual Devex weight). None: the basis is optimal.
+//! 2. Pivot row `α_r = e_rᵀ B⁻¹ A`. If `x_Br` is below its bound it rises to it (`σ = −1`), else
+//!    falls (`σ = +1`); along the dual step `t ≥ 0` the reduced costs move as
+//!    `d_j(t) = d_j − t σ α_rj`, and nonbasic `j` loses its sign at `t_j = d_j / (σ α_rj)` (a
+//!    column at its lower bound when `σ α_rj > 0`, at its upper bound when `σ α_rj < 0`, a free
+//!    one either way).
+//! 3. Bound flipping: the dual objective rises with slope `|δ_r|`; passing `t_j` of a boxed
+//!    column moves it to its other bound and lowers the slope by `|α_rj| (u_j − l_j)`. The
+//!    breakpoints are passed in Harris groups (all `t_j` within the tolerance-relaxed minimum)
+//!    while the slope stays positive; in the group where it would not, the entering column `q`
+//!    is the one with the largest `|α_rj|`. No breakpoint left: the dual is unbounded, i.e. the
+//!    LP infeasible.
+//! 4. Update: the flipped columns change `x_B` by `−B⁻¹ Σ a_j Δx_j`; `q` enters with the primal
+//!    step that brings `x_Br` to its bound; the reduced costs and `B⁻¹` are updated as in the
+//!    primal simplex ([`Engine::pivot`]); the dual weights as
+//!    `β_i ← max(β_i, (w_i/w_r)² β_r)`, `β_r ← max(β_r/w_r², 1)`.
+
+use super::engine::{At, Engine, TOL_DUAL, TOL_PIVOT, TOL_PRIMAL};
+use super::kernels::axpy;
+use super::lp::StandardLp;
+
+/// A breakpoint of the dual ratio test.
+#[derive(Debug, Clone, Copy)]
+pub struct Breakpoint {
+    column: usize,
+    /// The dual step at which the column's reduced cost changes sign.
+    step: f64,
+    /// The same with the reduced cost relaxed by the dual tolerance (Harris).
+    relaxed: f64,
+    /// `|α_rj|`.
+    magnitude: f64,
+}
+
+impl Engine {
+    /// Computes the phase-2 reduced costs and moves every boxed nonbasic column whose reduced
+    /// cost has the wrong sign to its other bound. True if the basis is then dual feasible (no
+    /// other column has a wrong sign beyond the tolerance), i.e. the dual phase can start.
+    #[inline(always)]
+    pub(super) fn dual_feasible_start(&mut self, lp: &StandardLp) -> bool {
+        self.price_from_scratch(lp, false);
+        let wrong = |e: &Engine, j: usize| {
+            let d = e.d[j];
+            (e.rise[j] > 0.0 && d < -TOL_DUAL, e.fall[j] > 0.0 && d > TOL_DUAL)
+        };
+        let boxed = |e: &Engine, j: usize| (e.up[j] - e.lo[j]).is_finite();
+        for j in 0..self.cols {
+            let (low, high) = wrong(self, j);
+            if (low || high) && !boxed(self, j) {
+                return false;
+            }
+        }
+        let mut flipped = false;
+        for j in 0..self.cols {
+            match wrong(self, j) {
+                (true, _) => self.move_to(j, At::Upper),
+                (_, true) => self.move_to(j, At::Lower),
+                _ => continue,
+            }
+            flipped = true;
+        }
+        if flipped {
+            self.compute_basic_values(lp);
+        }
+        true
+    }
+
+    /// Moves nonbasic column `j` to its bound `at`.
+    #[inline(always)]
+    fn move_to(&mut self, j: usize, at: At) {
+        self.x[j] = if at == At::Upper {
+            self.up[j]
+        } else {
+            self.lo[j]
+        };
+        self.set_nonbasic(j, at);
+        self.counters.flips += 1;
+    }
+
+    /// The row with the largest squared bound violation over its dual weight, and whether its
+    /// basic variable is below its lower bound.
+    #[inline(always)]
+    fn choose_leaving(&mut self) -> Option<(usize, bool)> {
+        let mut best = (0.0, None);
+        for r in 0..self.m {
+            let (x, l, u) = (self.xb[r], self.lb[r], self.ub[r]);
+            let below = l - x;
+            let above = x - u;
+            let (v, is_below) = if below > above {
+                (below, true)
+            } else {
+                (above, false)
+            };
+            let bound = if is_below { l } else { u };
+            if v > TOL_PRIMAL * (1.0 + bound.abs()) {
+                let score = v * v / self.row_weights[r];
+                if score > best.0 {
+                    best = (score, Some((r, is_below)));
+                }
+            }
+        }
+        best.1
+    }
+
+    /// Runs the dual simplex until the basis is primal feasible or it stops: after
+    /// `max_iterations` iterations in all, at a numerical difficulty, or where the dual is
+    /// unbounded. The primal simplex then takes over from the basis reached and decides.
+    #[inline(always)]
+    pub(super) fn dual_phase(
+        &mut self,
+        lp: &StandardLp,
+        max_iterations: usize,
+        iterations: &mut usize,
+    ) {
+        let mut breakpoints = std::mem::take(&mut self.breakpoints);
+        while *iterations < max_iterations {
+            *iterations += 1;
+            if !self.refactor_if_due(lp) {
+                break;
+            }
+            if !self.d_valid {
+                self.price_from_scratch(lp, false);
+            }
+            let Some((r, below)) = self.choose_leaving() else {
+                break;
+            };
+            let bound = if below { self.lb[r] } else { self.ub[r] };
+            let sigma = if below { -1.0 } else { 1.0 };
+            self.compute_pivot_row(lp, r);
+            breakpoints.clear();
+            for j in 0..self.cols {
+                let a = sigma * self.pivot_row[j];
+                let blocks = (self.rise[j] > 0.0 && a > TOL_PIVOT) || (self.fall[j] > 0.0 && a < -TOL_PIVOT);
+                if blocks {
+                    let d = self.d[j];
+                    breakpoints.push(Breakpoint {
+                        column: j,
+                        step: (d / a).max(0.0),
+                        relaxed: (d + a.signum() * TOL_DUAL) / a,
+                        magnitude: a.abs(),
+                    });
+                }
+            }
+            let Some(q) = self.bound_flipping(&mut breakpoints, (self.xb[r] - bound).abs(), lp)
+            else {
+                break;
+            };
+            self.ftran(lp, q);
+            let pivot = self.w[r];
+            if pivot.abs() <= TOL_PIVOT {
+                break;
+            }
+            let step = (self.xb[r] - bound) / pivot;
+            axpy(-step, &self.w, &mut self.xb);
+            let entering_value = self.x[q] + step;
+            let wr = self.row_weights[r];
+            for (i, (b, &wi)) in self.row_weights.iter_mut().zip(&self.w).enumerate() {
+                let ratio = wi / pivot;
+                let candidate = ratio * ratio * wr;
+                if i != r && candidate > *b {
+                    *b = candidate;
+                }
+            }
+            self.row_weights[r] = (wr / (pivot * pivot)).max(1.0);
+            let out = self.basis[r];
+            let at = if below || self.lo[out] == self.up[out] {
+                At::Lower
+            } else {
+                At::Upper
+            };
+            self.pivot(q, r, entering_value, bound, at);
+            self.counters.dual_pivots += 1;
+            self.known_feasible = false;
+        }
+        self.breakpoints = breakpoints;
+    }
+
+    /// Step 3 of the iteration: passes breakpoints in Harris groups, flipping boxed columns,
+    /// while the slope (starting at `slope`) stays positive; returns the entering column, or
+    /// `None` if the breakpoints run out. The flips' effect on `x_B` is applied here.
+    #[inline(always)]
+    fn bound_flipping(
+        &mut self,
+        breakpoints: &mut Vec<Breakpoint>,
+        mut slope: f64,
+        lp: &StandardLp,
+    ) -> Option<usize> {
+        let mut flipped = false;
+        self.work.iter_mut().for_each(|v| *v = 0.0);
+        let entering = loop {
+            let theta = breakpoints
+                .iter()
+                .fold(f64::INFINITY, |t, b| t.min(b.relaxed));
+            if !theta.is_finite() {
+                break None;
+            }
+            let mut reduction = 0.0;
+            let mut choice: Option<Breakpoint> = None;
+            for b in breakpoints.iter().filter(|b| b.step <= theta) {
+                reduction += b.magnitude * (self.up[b.column] - self.lo[b.column]);
+                if choice.is_none_or(|c| b.magnitude > c.magnitude) {
+                    choice = Some(*b);
+                }
+            }
+            if reduction >= slope {
+                break choice.map(|c| c.column);
+            }
+            slope -= reduction;
+            for b in breakpoints.iter().filter(|b| b.step <= theta) {
+                let j = b.column;
+                let (at, delta) = if self.at[j] == At::Lower {
+                    (At::Upper, self.up[j] - self.lo[j])
+                } else {
+                    (At::Lower, self.lo[j] - self.up[j])
+                };
+                let (rows, vals) = lp.column(j);
+                for (&i, &v) in rows.iter().zip(vals) {
+                    self.work[i] += v * delta;
+                }
+                self.move_to(j, at);
+                flipped = true;
+            }
+            breakpoints.retain(|b| b.step > theta);
+        };
+        if flipped {
+            self.inverse.ftran_dense(&self.work, &mut self.rho);
+            axpy(-1.0, &self.rho, &mut self.xb);
+        }
+        entering
+    }
+}
