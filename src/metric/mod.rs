@@ -15,7 +15,8 @@
 //! `M` it is the abstract model of identical, independent contacts.
 //!
 //! A [`Problem`] is built once per grasp; a [`DirectionSolver`] is built from it once and solved
-//! for many directions; [`evaluate_quality`] runs the task.
+//! for many directions; [`evaluate_quality`] runs the task ([`evaluate_quality_into`] reuses
+//! the result's buffers, for searches).
 
 mod clarabel_backend;
 mod contact;
@@ -36,7 +37,7 @@ pub use error::MetricError;
 pub use friction::{pyramid_edges, pyramid_facet_normals, FrictionModel, MAX_PYRAMID_SIDES};
 pub use parametrisation::PyramidForm;
 pub use problem::{check_task_wrench, Actuation, Problem, Transmission, UNIT_NORMAL_TOLERANCE};
-pub use quality::{evaluate_quality, DirectionOutcome, Quality};
+pub use quality::{evaluate_quality, evaluate_quality_into, DirectionOutcome, Quality};
 pub use residual::constraint_violation;
 pub use simplex::{SimplexSolver, SimplexStats};
 pub use solution::{DirectionSolution, DirectionStatus};

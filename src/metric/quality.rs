@@ -18,7 +18,7 @@ pub struct DirectionOutcome {
 }
 
 /// The quality of a grasp over a task.
-#[derive(Debug, Clone, PartialEq)]
+#[derive(Debug, Clone, PartialEq, Default)]
 pub struct Quality {
     /// `Q = min_i α_i/‖t_i‖` over the optimal directions (unbounded ones never limit it); `None`
     /// when no direction is optimal or any is infeasible or failed.
@@ -35,6 +35,25 @@ pub fn evaluate_quality(
     solver: &mut dyn DirectionSolver,
     tasks: &[Vector6<f64>],
 ) -> Result<Quality, MetricError> {
+    let mut quality = Quality::default();
+    evaluate_quality_into(solver, tasks, &mut quality)?;
+    Ok(quality)
+}
+
+/// [`evaluate_quality`] into `out`, reusing its directions' vectors: a search that evaluates
+/// many candidates with one solver (moved between them by
+/// [`crate::metric::SimplexSolver::update_problem`]) and one `Quality` allocates nothing per
+/// direction once the vectors have grown, except the message of a direction that is not
+/// optimal. On an error (an empty task, a zero or non-finite wrench) `out` is left unchanged.
+///
+/// Each task wrench `t_i` is solved along `s_i = t_i/‖t_i‖` with
+/// [`DirectionSolver::solve_task_direction`]; `Q = min_i α_i/‖t_i‖` over the optimal
+/// directions, and no `Q` if any direction is infeasible or failed.
+pub fn evaluate_quality_into(
+    solver: &mut dyn DirectionSolver,
+    tasks: &[Vector6<f64>],
+    out: &mut Quality,
+) -> Result<(), MetricError> {
     if tasks.is_empty() {
         return Err(MetricError::invalid(
             "task",
@@ -44,20 +63,22 @@ pub fn evaluate_quality(
     for (i, t) in tasks.iter().enumerate() {
         check_task_wrench(i, t)?;
     }
-    let directions: Vec<DirectionOutcome> = tasks
-        .iter()
-        .enumerate()
-        .map(|(i, t)| {
-            let norm = t.norm();
-            let mut solution = DirectionSolution::default();
-            solver.solve_task_direction(i, &(t / norm), &mut solution);
-            DirectionOutcome {
+    out.directions.truncate(tasks.len());
+    for (i, t) in tasks.iter().enumerate() {
+        if i == out.directions.len() {
+            out.directions.push(DirectionOutcome {
                 task: *t,
-                ratio: solution.alpha.map(|a| a / norm),
-                solution,
-            }
-        })
-        .collect();
+                ratio: None,
+                solution: DirectionSolution::default(),
+            });
+        }
+        let norm = t.norm();
+        let d = &mut out.directions[i];
+        solver.solve_task_direction(i, &(t / norm), &mut d.solution);
+        d.task = *t;
+        d.ratio = d.solution.alpha.map(|a| a / norm);
+    }
+    let directions = &out.directions;
     let blocked = directions.iter().any(|d| {
         matches!(
             d.solution.status,
@@ -69,13 +90,9 @@ pub fn evaluate_quality(
         .enumerate()
         .filter_map(|(i, d)| d.ratio.map(|r| (i, r)))
         .min_by(|a, b| a.1.total_cmp(&b.1));
-    let (quality, limiting_task) = match limiting {
+    (out.quality, out.limiting_task) = match limiting {
         Some((i, r)) if !blocked => (Some(r), Some(i)),
         _ => (None, None),
     };
-    Ok(Quality {
-        quality,
-        limiting_task,
-        directions,
-    })
+    Ok(())
 }

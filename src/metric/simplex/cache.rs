@@ -31,7 +31,9 @@ struct Entry {
 /// The recent optimal bases of one grasp (a ring).
 #[derive(Debug, Clone)]
 pub struct OptimumCache {
+    /// The first `filled` are valid; the others keep their vectors for reuse.
     entries: Vec<Entry>,
+    filled: usize,
     capacity: usize,
     next: usize,
     /// The entry equal to the engine's current basis (saved from it, no pivot since).
@@ -43,6 +45,7 @@ impl OptimumCache {
     pub fn new(rows: usize) -> Self {
         OptimumCache {
             entries: Vec::new(),
+            filled: 0,
             capacity: CAPACITY.min(BUDGET / (rows * rows).max(1)),
             next: 0,
             current: None,
@@ -51,7 +54,7 @@ impl OptimumCache {
 
     /// Forgets every basis (the grasp changed).
     pub fn clear(&mut self) {
-        self.entries.clear();
+        self.filled = 0;
         self.next = 0;
         self.current = None;
     }
@@ -64,16 +67,17 @@ impl OptimumCache {
         if self.capacity == 0 {
             return;
         }
-        if self.entries.len() < self.capacity {
+        let k = self.next;
+        if k == self.entries.len() {
             self.entries.push(Entry::default());
         }
-        let k = self.next;
         let entry = &mut self.entries[k];
         engine.save_factored(&mut entry.basis);
         entry.duals = Vector6::from(duals);
         entry.alpha = alpha;
         self.current = Some(k);
         self.next = (k + 1) % self.capacity;
+        self.filled = self.filled.max(k + 1);
     }
 
     /// Sets up the engine to start direction `s` from the kept basis of lowest dual bound
@@ -82,7 +86,7 @@ impl OptimumCache {
     /// (the solve moves it).
     pub fn start(&mut self, engine: &mut Engine, s: &Vector6<f64>) {
         let mut best: Option<(usize, f64)> = None;
-        for (k, e) in self.entries.iter().enumerate() {
+        for (k, e) in self.entries[..self.filled].iter().enumerate() {
             let ys = e.duals.dot(s);
             if ys <= 1e-9 * e.duals.norm() {
                 continue;

@@ -29,20 +29,8 @@
 //!    `β_i ← max(β_i, (w_i/w_r)² β_r)`, `β_r ← max(β_r/w_r², 1)`.
 
 use super::engine::{At, Engine, TOL_DUAL, TOL_PIVOT, TOL_PRIMAL};
-use super::kernels::axpy;
+use super::kernels::{axpy, min};
 use super::lp::StandardLp;
-
-/// A breakpoint of the dual ratio test.
-#[derive(Debug, Clone, Copy)]
-pub struct Breakpoint {
-    column: usize,
-    /// The dual step at which the column's reduced cost changes sign.
-    step: f64,
-    /// The same with the reduced cost relaxed by the dual tolerance (Harris).
-    relaxed: f64,
-    /// `|α_rj|`.
-    magnitude: f64,
-}
 
 impl Engine {
     /// Computes the phase-2 reduced costs and moves every boxed nonbasic column whose reduced
@@ -53,7 +41,10 @@ impl Engine {
         self.price_from_scratch(lp, false);
         let wrong = |e: &Engine, j: usize| {
             let d = e.d[j];
-            (e.rise[j] > 0.0 && d < -TOL_DUAL, e.fall[j] > 0.0 && d > TOL_DUAL)
+            (
+                e.rise[j] > 0.0 && d < -TOL_DUAL,
+                e.fall[j] > 0.0 && d > TOL_DUAL,
+            )
         };
         let boxed = |e: &Engine, j: usize| (e.up[j] - e.lo[j]).is_finite();
         for j in 0..self.cols {
@@ -124,7 +115,6 @@ impl Engine {
         max_iterations: usize,
         iterations: &mut usize,
     ) {
-        let mut breakpoints = std::mem::take(&mut self.breakpoints);
         while *iterations < max_iterations {
             *iterations += 1;
             if !self.refactor_if_due(lp) {
@@ -139,22 +129,8 @@ impl Engine {
             let bound = if below { self.lb[r] } else { self.ub[r] };
             let sigma = if below { -1.0 } else { 1.0 };
             self.compute_pivot_row(lp, r);
-            breakpoints.clear();
-            for j in 0..self.cols {
-                let a = sigma * self.pivot_row[j];
-                let blocks = (self.rise[j] > 0.0 && a > TOL_PIVOT) || (self.fall[j] > 0.0 && a < -TOL_PIVOT);
-                if blocks {
-                    let d = self.d[j];
-                    breakpoints.push(Breakpoint {
-                        column: j,
-                        step: (d / a).max(0.0),
-                        relaxed: (d + a.signum() * TOL_DUAL) / a,
-                        magnitude: a.abs(),
-                    });
-                }
-            }
-            let Some(q) = self.bound_flipping(&mut breakpoints, (self.xb[r] - bound).abs(), lp)
-            else {
+            self.dual_ratios(sigma);
+            let Some(q) = self.bound_flipping(sigma, (self.xb[r] - bound).abs(), lp) else {
                 break;
             };
             self.ftran(lp, q);
@@ -184,42 +160,69 @@ impl Engine {
             self.counters.dual_pivots += 1;
             self.known_feasible = false;
         }
-        self.breakpoints = breakpoints;
     }
 
-    /// Step 3 of the iteration: passes breakpoints in Harris groups, flipping boxed columns,
-    /// while the slope (starting at `slope`) stays positive; returns the entering column, or
-    /// `None` if the breakpoints run out. The flips' effect on `x_B` is applied here.
+    /// The Harris-relaxed dual ratio `(d_j + sign(a_j) ε)/a_j` of every column that blocks the
+    /// dual step (`a_j = σ α_rj`: at its lower bound with `a_j > 0`, at its upper bound with
+    /// `a_j < 0`, free with `a_j ≠ 0`), +∞ for the others, into `score`.
     #[inline(always)]
-    fn bound_flipping(
-        &mut self,
-        breakpoints: &mut Vec<Breakpoint>,
-        mut slope: f64,
-        lp: &StandardLp,
-    ) -> Option<usize> {
+    fn dual_ratios(&mut self, sigma: f64) {
+        let columns = self
+            .score
+            .iter_mut()
+            .zip(&self.pivot_row)
+            .zip(&self.d)
+            .zip(&self.rise)
+            .zip(&self.fall);
+        for ((((ratio, &alpha), &d), &rise), &fall) in columns {
+            let a = sigma * alpha;
+            let blocks = (rise > 0.0 && a > TOL_PIVOT) || (fall > 0.0 && a < -TOL_PIVOT);
+            let relaxed = (d + if a > 0.0 { TOL_DUAL } else { -TOL_DUAL }) / a;
+            *ratio = if blocks { relaxed } else { f64::INFINITY };
+        }
+    }
+
+    /// Step 3 of the iteration: passes breakpoints (ratios in `score`) in Harris groups,
+    /// flipping boxed columns, while the slope (starting at `slope`) stays positive; returns the
+    /// entering column, or `None` if the breakpoints run out. The flips' effect on `x_B` is
+    /// applied here.
+    #[inline(always)]
+    fn bound_flipping(&mut self, sigma: f64, mut slope: f64, lp: &StandardLp) -> Option<usize> {
         let mut flipped = false;
-        self.work.iter_mut().for_each(|v| *v = 0.0);
         let entering = loop {
-            let theta = breakpoints
-                .iter()
-                .fold(f64::INFINITY, |t, b| t.min(b.relaxed));
+            let theta = min(&self.score);
             if !theta.is_finite() {
                 break None;
             }
+            // The group: breakpoints whose exact ratio is within θ.
             let mut reduction = 0.0;
-            let mut choice: Option<Breakpoint> = None;
-            for b in breakpoints.iter().filter(|b| b.step <= theta) {
-                reduction += b.magnitude * (self.up[b.column] - self.lo[b.column]);
-                if choice.is_none_or(|c| b.magnitude > c.magnitude) {
-                    choice = Some(*b);
+            let mut choice: Option<(usize, f64)> = None;
+            for j in 0..self.cols {
+                if self.score[j] == f64::INFINITY {
+                    continue;
+                }
+                let a = sigma * self.pivot_row[j];
+                if self.d[j] / a > theta {
+                    continue;
+                }
+                reduction += a.abs() * (self.up[j] - self.lo[j]);
+                if choice.is_none_or(|(_, m)| a.abs() > m) {
+                    choice = Some((j, a.abs()));
                 }
             }
             if reduction >= slope {
-                break choice.map(|c| c.column);
+                break choice.map(|(j, _)| j);
             }
             slope -= reduction;
-            for b in breakpoints.iter().filter(|b| b.step <= theta) {
-                let j = b.column;
+            if !flipped {
+                self.work.iter_mut().for_each(|v| *v = 0.0);
+                flipped = true;
+            }
+            for j in 0..self.cols {
+                if self.score[j] == f64::INFINITY || self.d[j] / (sigma * self.pivot_row[j]) > theta
+                {
+                    continue;
+                }
                 let (at, delta) = if self.at[j] == At::Lower {
                     (At::Upper, self.up[j] - self.lo[j])
                 } else {
@@ -230,9 +233,8 @@ impl Engine {
                     self.work[i] += v * delta;
                 }
                 self.move_to(j, at);
-                flipped = true;
+                self.score[j] = f64::INFINITY;
             }
-            breakpoints.retain(|b| b.step > theta);
         };
         if flipped {
             self.inverse.ftran_dense(&self.work, &mut self.rho);

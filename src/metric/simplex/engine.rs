@@ -24,7 +24,6 @@
 //! - The iteration loops and everything they call are inlined into two builds of [`Engine::run`]:
 //!   baseline and AVX2 + FMA, chosen once per engine.
 
-use super::dual::Breakpoint;
 use super::inverse::BasisInverse;
 use super::kernels::{argmax_positive, axpy, has_avx2_fma};
 use super::lp::StandardLp;
@@ -136,15 +135,15 @@ pub struct Engine {
     cost: Vec<f64>,
     /// An m-vector of scratch space.
     pub(super) work: Vec<f64>,
-    /// Pricing scores of the LP's columns.
-    score: Vec<f64>,
+    /// Pricing scores (and dual ratios) of the LP's columns.
+    pub(super) score: Vec<f64>,
+    /// Primal ratios of the rows.
+    ratios: Vec<f64>,
     ray: Vec<f64>,
     /// Devex reference weights of the LP's columns.
     devex: Vec<f64>,
     /// Dual Devex weights of the rows.
     pub(super) row_weights: Vec<f64>,
-    /// Breakpoints of the dual ratio test.
-    pub(super) breakpoints: Vec<Breakpoint>,
     /// The basic values are within their bounds (checked since they were last recomputed).
     pub(super) known_feasible: bool,
     /// Run the AVX2 + FMA build.
@@ -186,10 +185,10 @@ impl Engine {
             cost: vec![0.0; m],
             work: vec![0.0; m],
             score: vec![0.0; lp.cols],
+            ratios: vec![0.0; m],
             ray: vec![0.0; n],
             devex: vec![1.0; lp.cols],
             row_weights: vec![1.0; m],
-            breakpoints: Vec::with_capacity(lp.cols),
             known_feasible: false,
             avx2: has_avx2_fma(),
             stale_inverse: false,
@@ -497,7 +496,13 @@ impl Engine {
     #[inline(always)]
     fn phase_one_costs(&mut self) -> bool {
         let mut any = 0.0f64;
-        for (((c, &x), &l), &u) in self.cost.iter_mut().zip(&self.xb).zip(&self.lb).zip(&self.ub) {
+        for (((c, &x), &l), &u) in self
+            .cost
+            .iter_mut()
+            .zip(&self.xb)
+            .zip(&self.lb)
+            .zip(&self.ub)
+        {
             let below = x < l - TOL_PRIMAL * (1.0 + l.abs());
             let above = x > u + TOL_PRIMAL * (1.0 + u.abs());
             *c = if below {
@@ -688,78 +693,72 @@ impl Engine {
         EngineOutcome::Failed
     }
 
-    /// The step of row `i` towards the bound it meets when its basic variable changes at rate
-    /// `delta` per unit step of the entering variable: `(slack, to_upper)`, or `None` if it
-    /// never blocks. `c` is its phase-1 cost: a variable outside its bounds is limited by the
-    /// bound it violates (reaching it makes the variable feasible) and unlimited when moving
-    /// away from it.
-    #[inline(always)]
-    fn row_slack(&self, i: usize, delta: f64, c: f64) -> Option<(f64, bool)> {
-        let (x, l, u) = (self.xb[i], self.lb[i], self.ub[i]);
-        let (slack, to_upper) = if c < 0.0 {
-            (delta > 0.0).then_some((l - x, false))?
-        } else if c > 0.0 {
-            (delta < 0.0).then_some((x - u, true))?
-        } else if delta < 0.0 {
-            (x - l, false)
-        } else {
-            (u - x, true)
-        };
-        slack.is_finite().then_some((slack, to_upper))
-    }
-
     /// Harris' ratio test: pass 1 finds the largest step with bounds relaxed by the tolerance;
     /// pass 2 takes, among the rows that block within it, the largest pivot (in `bland` mode the
     /// smallest variable index). `None` if nothing blocks before the entering variable's own
     /// bound flip (or at all); else `(row, step, whether it leaves at its upper bound)`.
+    ///
+    /// Row i's basic variable changes at rate `δ_i = −dir w_i` per unit step. Rising, it meets
+    /// its upper bound, or (in phase 1, cost −1) the lower bound it is below; falling, its lower
+    /// bound, or the upper bound it is above. A variable outside its bounds moving away from them
+    /// never blocks: phase 1 only asks that it not get worse.
     #[inline(always)]
     fn primal_ratio_test(
-        &self,
+        &mut self,
         dir: f64,
         phase1: bool,
         flip: f64,
         bland: bool,
     ) -> Option<(usize, f64, bool)> {
-        let cost = |i: usize| if phase1 { self.cost[i] } else { 0.0 };
         let mut theta_max = f64::INFINITY;
         for i in 0..self.m {
             let delta = -dir * self.w[i];
-            if delta.abs() <= TOL_PIVOT {
-                continue;
-            }
-            if let Some((slack, _)) = self.row_slack(i, delta, cost(i)) {
-                let tol = TOL_PRIMAL * (1.0 + self.xb[i].abs());
-                theta_max = theta_max.min((slack + tol) / delta.abs());
-            }
+            let c = if phase1 { self.cost[i] } else { 0.0 };
+            let (x, l, u) = (self.xb[i], self.lb[i], self.ub[i]);
+            let rising = delta > 0.0;
+            let bound = match (rising, c < 0.0, c > 0.0) {
+                (true, true, _) => l,
+                (true, false, _) => u,
+                (false, _, true) => u,
+                (false, _, false) => l,
+            };
+            let slack = if rising { bound - x } else { x - bound };
+            let away = (rising && c > 0.0) || (!rising && c < 0.0);
+            let rate = delta.abs();
+            let blocks = rate > TOL_PIVOT && !away && bound.is_finite();
+            self.ratios[i] = if blocks { slack / rate } else { f64::INFINITY };
+            let relaxed = (slack + TOL_PRIMAL * (1.0 + x.abs())) / rate;
+            theta_max = if blocks && relaxed < theta_max {
+                relaxed
+            } else {
+                theta_max
+            };
         }
         if flip <= theta_max {
             return None;
         }
-        let mut leave: Option<(usize, f64, bool)> = None;
+        let mut leave: Option<usize> = None;
         let mut best_rate = 0.0;
         for i in 0..self.m {
-            let delta = -dir * self.w[i];
-            if delta.abs() <= TOL_PIVOT {
+            if self.ratios[i] > theta_max {
                 continue;
             }
-            let Some((slack, to_upper)) = self.row_slack(i, delta, cost(i)) else {
-                continue;
-            };
-            let (step, rate) = (slack / delta.abs(), delta.abs());
-            if step > theta_max {
-                continue;
-            }
+            let rate = self.w[i].abs();
             let better = match leave {
                 None => true,
-                Some((k, _, _)) if bland => self.basis[i] < self.basis[k],
+                Some(k) if bland => self.basis[i] < self.basis[k],
                 Some(_) => rate > best_rate,
             };
             if better {
-                leave = Some((i, step, to_upper));
+                leave = Some(i);
                 best_rate = rate;
             }
         }
-        leave
+        let r = leave?;
+        let rising = -dir * self.w[r] > 0.0;
+        let c = if phase1 { self.cost[r] } else { 0.0 };
+        let to_upper = if rising { c >= 0.0 } else { c > 0.0 };
+        Some((r, self.ratios[r], to_upper))
     }
 
     /// The pivot row `α_r = e_rᵀ B⁻¹ A` over the LP's columns, into `pivot_row`.
@@ -784,17 +783,13 @@ impl Engine {
         let gq = self.devex[q];
         let theta = self.d[q] / pivot;
         let inv_pivot = 1.0 / pivot;
-        let mut largest = 0.0f64;
+        let mut reset = false;
         let columns = self.pivot_row.iter().zip(&mut self.devex).zip(&mut self.d);
         for ((&arj, g), d) in columns {
             let ratio = arj * inv_pivot;
             let candidate = ratio * ratio * gq;
             *g = if candidate > *g { candidate } else { *g };
-            largest = if candidate > largest {
-                candidate
-            } else {
-                largest
-            };
+            reset |= candidate > DEVEX_RESET;
             *d -= theta * arj;
         }
         if out < self.cols {
@@ -802,7 +797,7 @@ impl Engine {
             self.d[out] = -theta;
         }
         self.d[q] = 0.0;
-        if largest > DEVEX_RESET {
+        if reset {
             self.devex.iter_mut().for_each(|g| *g = 1.0);
         }
         self.x[out] = value;
@@ -833,18 +828,15 @@ impl Engine {
             None => self.rho.iter_mut().for_each(|v| *v = 0.0),
         }
         let y = &self.rho;
+        lp.transposed_product(y, &mut self.score);
         let primal = -self.x[ALPHA];
         let mut dual: f64 = lp.b.iter().zip(y).map(|(b, y)| b * y).sum();
         let scale = 1.0 + y.iter().fold(0.0f64, |s, v| s.max(v.abs()));
-        for j in 0..self.cols + lp.equality_rows {
-            let mut d = if j == ALPHA { -1.0 } else { 0.0 };
-            if j < self.cols {
-                let (rows, vals) = lp.column(j);
-                for (&r, &v) in rows.iter().zip(vals) {
-                    d -= y[r] * v;
-                }
-            } else {
-                d -= y[j - self.cols];
+        // d = c − Aᵀy: the LP's columns, then the artificials' unit columns.
+        let d = self.score.iter().map(|v| -v).chain(y.iter().map(|v| -v));
+        for (j, mut d) in d.take(self.cols + lp.equality_rows).enumerate() {
+            if j == ALPHA {
+                d -= 1.0;
             }
             if d.abs() <= TOL_DUAL * scale {
                 continue;

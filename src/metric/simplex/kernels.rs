@@ -52,6 +52,24 @@ pub fn argmax_positive(x: &[f64]) -> Option<usize> {
     }
 }
 
+/// The smallest element of `x` (+∞ for none), over four lanes so that the loop vectorises.
+#[inline(always)]
+pub fn min(x: &[f64]) -> f64 {
+    let mut lanes = [f64::INFINITY; 4];
+    let chunks = x.chunks_exact(4);
+    let rest = chunks.remainder();
+    for c in chunks {
+        for k in 0..4 {
+            lanes[k] = if c[k] < lanes[k] { c[k] } else { lanes[k] };
+        }
+    }
+    let mut least = lanes[0].min(lanes[1]).min(lanes[2].min(lanes[3]));
+    for &v in rest {
+        least = if v < least { v } else { least };
+    }
+    least
+}
+
 /// Whether this processor runs the AVX2 + FMA build of the simplex.
 pub fn has_avx2_fma() -> bool {
     #[cfg(target_arch = "x86_64")]
@@ -89,5 +107,12 @@ mod tests {
         assert_eq!(argmax_positive(&x), Some(6));
         assert_eq!(argmax_positive(&x[..6]), Some(1));
         assert_eq!(argmax_positive(&x[..1]), Some(0));
+    }
+
+    #[test]
+    fn min_is_the_smallest_element() {
+        assert_eq!(min(&[]), f64::INFINITY);
+        assert_eq!(min(&[3.0, 2.0, 5.0, 4.0, 1.5, 9.0]), 1.5);
+        assert_eq!(min(&[3.0, -2.0, 5.0, 4.0, 1.5]), -2.0);
     }
 }
