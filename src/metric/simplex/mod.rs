@@ -18,6 +18,8 @@ mod engine;
 mod inverse;
 mod kernels;
 mod lp;
+#[cfg(test)]
+mod tests;
 
 use super::clarabel_backend::ClarabelSolver;
 use super::error::MetricError;
