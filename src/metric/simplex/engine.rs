@@ -889,6 +889,51 @@ impl Engine {
         worst
     }
 
+    /// How far the last unbounded ray `r` is from a certificate of unboundedness, with `r`
+    /// scaled to `max |r_j| = 1`: the largest of `|(A r)_i| / (1 + Σ_j |a_ij r_j|)`, the rise of
+    /// any variable with a finite upper bound and the fall of any with a finite lower bound; +∞
+    /// unless α rises along it. With the current point feasible, a rounding-level value proves
+    /// that `x + t r` stays feasible for every `t ≥ 0` while α grows without limit.
+    pub fn ray_violation(&mut self, lp: &StandardLp) -> f64 {
+        let scale = self.ray.iter().fold(0.0f64, |s, v| s.max(v.abs()));
+        if self.ray[ALPHA] <= TOL_PRIMAL * scale || !scale.is_finite() {
+            return f64::INFINITY;
+        }
+        self.ray.iter_mut().for_each(|v| *v /= scale);
+        let (sum, mag) = (&mut self.work, &mut self.rho);
+        for (r, (s, m)) in sum.iter_mut().zip(mag.iter_mut()).enumerate() {
+            let artificial = if r < lp.equality_rows {
+                self.ray[self.cols + r]
+            } else {
+                0.0
+            };
+            (*s, *m) = (artificial, 1.0 + artificial.abs());
+        }
+        for j in 0..self.cols {
+            let rj = self.ray[j];
+            if rj != 0.0 {
+                let (rows, vals) = lp.column(j);
+                for (&r, &v) in rows.iter().zip(vals) {
+                    sum[r] += v * rj;
+                    mag[r] += (v * rj).abs();
+                }
+            }
+        }
+        let mut worst = sum
+            .iter()
+            .zip(mag.iter())
+            .fold(0.0f64, |w, (s, m)| w.max(s.abs() / m));
+        for j in 0..self.cols + lp.equality_rows {
+            let rj = self.ray[j];
+            if rj > 0.0 && self.up[j].is_finite() {
+                worst = worst.max(rj);
+            } else if rj < 0.0 && self.lo[j].is_finite() {
+                worst = worst.max(-rj);
+            }
+        }
+        worst
+    }
+
     /// Recomputes `B⁻¹` and the basic values (after a failed residual check).
     pub fn refresh(&mut self, lp: &StandardLp) -> bool {
         if self.refactor(lp) {

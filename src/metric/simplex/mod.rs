@@ -37,6 +37,8 @@ use nalgebra::Vector6;
 const RESIDUAL_TOLERANCE: f64 = 1e-8;
 /// Largest accepted relative duality gap of an optimum (see [`Engine::duality_gap`]).
 const GAP_TOLERANCE: f64 = 1e-9;
+/// Largest accepted violation of an unbounded ray (see [`Engine::ray_violation`]).
+const RAY_TOLERANCE: f64 = 1e-9;
 
 /// What the simplex back end did, summed over its solves.
 #[derive(Debug, Clone, Copy, Default, PartialEq, Eq)]
@@ -117,6 +119,12 @@ impl SimplexSolver {
         })
     }
 
+    /// The LP's shape in the simplex's form: rows (wrench, joint, cap and soft rows) and
+    /// columns (α, pyramid edges, torsions, activations, slacks).
+    pub fn lp_shape(&self) -> (usize, usize) {
+        (self.lp.rows, self.lp.cols)
+    }
+
     /// Counters of the work done so far.
     pub fn stats(&self) -> SimplexStats {
         let c = self.engine.counters();
@@ -180,8 +188,16 @@ impl SimplexSolver {
             && self.engine.duality_gap(&self.lp) <= GAP_TOLERANCE
     }
 
-    /// Runs the engine from a warm or cold start and checks an optimum; an optimum that fails
-    /// the checks is recomputed once from a fresh basis inverse.
+    /// Whether the engine's unbounded end is certified: the current point is feasible and the
+    /// ray keeps it so while α grows.
+    fn certified_ray(&mut self) -> bool {
+        self.engine.residual(&self.lp) <= RESIDUAL_TOLERANCE
+            && self.engine.ray_violation(&self.lp) <= RAY_TOLERANCE
+    }
+
+    /// Runs the engine from a warm or cold start and checks an optimum or an unbounded ray; an
+    /// optimum that fails the checks is recomputed once from a fresh basis inverse, a ray that
+    /// fails them makes the attempt a failure.
     fn attempt(&mut self, cold: bool) -> EngineOutcome {
         let limit = self.iteration_limit;
         if cold {
@@ -190,8 +206,11 @@ impl SimplexSolver {
             self.engine.warm_start(&self.lp);
         }
         let outcome = self.engine.run(&self.lp, limit);
-        if outcome != EngineOutcome::Optimal || self.certified() {
-            return outcome;
+        match outcome {
+            EngineOutcome::Optimal if self.certified() => return outcome,
+            EngineOutcome::Optimal => {}
+            EngineOutcome::Unbounded if !self.certified_ray() => return EngineOutcome::Failed,
+            _ => return outcome,
         }
         if self.engine.refresh(&self.lp) {
             let again = self.engine.run(&self.lp, limit);
@@ -286,8 +305,9 @@ impl SimplexSolver {
             }
         }
         let mut outcome = self.attempt(!warm);
-        // A non-optimal end from a warm basis is confirmed from a cold start.
-        if warm && outcome != EngineOutcome::Optimal {
+        // An infeasible or failed end from a warm basis is confirmed from a cold start (optima
+        // and unbounded rays are certified).
+        if warm && matches!(outcome, EngineOutcome::Infeasible | EngineOutcome::Failed) {
             outcome = self.attempt(true);
         }
         let layout = &self.lp.layout;
