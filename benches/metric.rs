@@ -1,6 +1,9 @@
 //! Metric throughput, the simplex and clarabel back ends side by side in one run, for the three
 //! benchmark sizes (8 seeded random grasps each, cycled):
 //! - `direction/cold`: one direction solved from scratch on a prebuilt solver;
+//! - `direction/warm`: one direction solved on a prebuilt solver that has solved the directions
+//!   before it (a sequence of 1021 random ones, so none repeats within a solver's memory): the
+//!   simplex starts from its earlier optimal bases;
 //! - `quality12/solve`: the 12 task wrenches of a full Q on a prebuilt solver, the simplex
 //!   warm-starting each direction from the previous one's basis (the first is cold); divide by
 //!   12 for the time per direction;
@@ -71,10 +74,11 @@ fn backends(size: InstanceSize) -> Vec<(&'static str, Vec<Box<dyn Bench>>)> {
 }
 
 /// Benchmarks `run(solver, out)` for every back end and size, cycling over the 8 grasps, each
-/// solver reset (its basis forgotten) first.
+/// solver reset (its bases forgotten) first if `reset`.
 fn per_backend(
     c: &mut Criterion,
     group: &str,
+    reset: bool,
     mut run: impl FnMut(usize, &mut dyn Bench, &mut DirectionSolution) -> f64,
 ) {
     let mut group = c.benchmark_group(group);
@@ -87,7 +91,9 @@ fn per_backend(
                     i += 1;
                     let n = solvers.len();
                     let solver = solvers[i % n].as_mut();
-                    solver.reset();
+                    if reset {
+                        solver.reset();
+                    }
                     black_box(run(i, solver, &mut out))
                 })
             });
@@ -98,7 +104,15 @@ fn per_backend(
 
 fn direction_cold(c: &mut Criterion) {
     let task = unit(&random_task(64, SEED));
-    per_backend(c, "direction/cold", |i, solver, out| {
+    per_backend(c, "direction/cold", true, |i, solver, out| {
+        solver.solve_direction_into(&task[i % task.len()], out);
+        out.alpha.unwrap_or(f64::NAN)
+    });
+}
+
+fn direction_warm(c: &mut Criterion) {
+    let task = unit(&random_task(1021, SEED + 1));
+    per_backend(c, "direction/warm", false, |i, solver, out| {
         solver.solve_direction_into(&task[i % task.len()], out);
         out.alpha.unwrap_or(f64::NAN)
     });
@@ -106,7 +120,7 @@ fn direction_cold(c: &mut Criterion) {
 
 fn quality_solve(c: &mut Criterion) {
     let task = unit(&random_task(TASK_WRENCHES, SEED));
-    per_backend(c, "quality12/solve", |_, solver, out| {
+    per_backend(c, "quality12/solve", true, |_, solver, out| {
         let mut q = f64::INFINITY;
         for s in &task {
             solver.solve_direction_into(s, out);
@@ -196,6 +210,7 @@ fn quality_candidate(c: &mut Criterion) {
 criterion_group!(
     benches,
     direction_cold,
+    direction_warm,
     quality_solve,
     quality_build,
     quality_candidate

@@ -896,7 +896,8 @@ impl Engine {
     /// that `x + t r` stays feasible for every `t ≥ 0` while α grows without limit.
     pub fn ray_violation(&mut self, lp: &StandardLp) -> f64 {
         let scale = self.ray.iter().fold(0.0f64, |s, v| s.max(v.abs()));
-        if self.ray[ALPHA] <= TOL_PRIMAL * scale || !scale.is_finite() {
+        let finite = self.ray.iter().all(|v| v.is_finite());
+        if !finite || self.ray[ALPHA] <= TOL_PRIMAL * scale {
             return f64::INFINITY;
         }
         self.ray.iter_mut().for_each(|v| *v /= scale);
