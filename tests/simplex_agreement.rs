@@ -15,8 +15,9 @@ use tendongrasp::metric::instances::{
     random_abstract_problem, random_hand_problem, random_task, InstanceSize,
 };
 use tendongrasp::metric::{
-    constraint_violation, evaluate_quality, ClarabelSolver, Contact, DirectionSolver,
+    constraint_violation, evaluate_quality, Backend, ClarabelSolver, Contact, DirectionSolver,
     DirectionStatus, FrictionModel, Problem, PyramidForm, SimplexSolver, Transmission,
+    SIMPLEX_MAX_ROWS,
 };
 
 /// The wrench of contact 0 pushing along its normal, and its opposite: directions along which a
@@ -280,4 +281,35 @@ fn a_neighbouring_candidate_warm_starts_each_task_wrench_from_its_previous_basis
         4 * warm_pivots < cold_pivots,
         "{warm_pivots} vs {cold_pivots}"
     );
+}
+
+#[test]
+fn auto_takes_the_simplex_up_to_the_row_threshold() {
+    // The row count without building the LP is the LP's.
+    for size in InstanceSize::BENCHMARKS {
+        for kind in 0..VARIANTS {
+            let p = variant(
+                &random_hand_problem(size, FrictionModel::default(), 5),
+                kind,
+            );
+            let rows = SimplexSolver::new(&p).unwrap().lp_shape().0;
+            assert_eq!(SimplexSolver::lp_rows(&p), rows, "{size:?} variant {kind}");
+        }
+    }
+    let hand = |joints: usize| {
+        let size = InstanceSize {
+            contacts: 8,
+            joints,
+            tendons: 2 * joints,
+        };
+        random_hand_problem(size, FrictionModel::default(), 5)
+    };
+    let at = hand(SIMPLEX_MAX_ROWS - 6);
+    let above = hand(SIMPLEX_MAX_ROWS - 5);
+    assert_eq!(SimplexSolver::lp_rows(&at), SIMPLEX_MAX_ROWS);
+    assert_eq!(Backend::Auto.resolve(&at), Backend::Simplex);
+    assert_eq!(Backend::Auto.resolve(&above), Backend::Clarabel);
+    assert_eq!(Backend::Simplex.resolve(&above), Backend::Simplex);
+    let cone = at.with_friction_model(FrictionModel::Cone).unwrap();
+    assert_eq!(Backend::Auto.resolve(&cone), Backend::Clarabel);
 }

@@ -70,10 +70,26 @@ pub trait DirectionSolver {
     }
 }
 
+/// [`Backend::Auto`] solves a pyramid problem with the simplex when its LP has at most this many
+/// rows ([`SimplexSolver::lp_rows`]: 6 wrench rows, one per joint, one per normal-force cap, two
+/// per soft contact), and with clarabel above.
+///
+/// The simplex keeps a dense `B⁻¹` of order rows and takes a number of pivots that grows with
+/// the rows, so its time grows about cubically with them, clarabel's about linearly with the
+/// problem's size; the number of columns (contacts × pyramid sides) matters much less. Measured
+/// with `examples/backend_sizes` (a grasp evaluation: the solver built and 12 directions; seeded
+/// random hands of 2 to 1000 contacts), simplex time / clarabel time at most: 0.6 with 36 rows
+/// (30 joints, up to 8061 columns), 1.1 with 66 rows (60 joints), 0.7 to 0.8 with 84 to 100 rows
+/// from normal-force caps or soft contacts, but 2.6 with 100 rows from 94 joints and 3.0 with 126
+/// rows (120 joints), on hands whose directions are all unbounded (the simplex then pivots about
+/// ten times per row before its ray appears).
+pub const SIMPLEX_MAX_ROWS: usize = 80;
+
 /// The solver back ends.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
 pub enum Backend {
-    /// The simplex for pyramid problems, clarabel for exact cones.
+    /// The simplex for pyramid problems of at most [`SIMPLEX_MAX_ROWS`] LP rows, clarabel for
+    /// larger ones and for exact cones.
     #[default]
     Auto,
     /// The specialised simplex (pyramid friction only).
@@ -82,17 +98,29 @@ pub enum Backend {
     Clarabel,
 }
 
+impl Backend {
+    /// The back end this stands for on `problem`: `Auto` resolves to the simplex for a pyramid
+    /// problem of at most [`SIMPLEX_MAX_ROWS`] LP rows and to clarabel otherwise; the others
+    /// stand for themselves.
+    pub fn resolve(self, problem: &Problem) -> Backend {
+        let pyramid = problem.friction_model() != FrictionModel::Cone;
+        match self {
+            Backend::Auto if pyramid && SimplexSolver::lp_rows(problem) <= SIMPLEX_MAX_ROWS => {
+                Backend::Simplex
+            }
+            Backend::Auto => Backend::Clarabel,
+            other => other,
+        }
+    }
+}
+
 /// Builds the direction solver of `backend` for `problem`.
 pub fn direction_solver(
     problem: &Problem,
     backend: Backend,
 ) -> Result<Box<dyn DirectionSolver>, MetricError> {
-    let pyramid = problem.friction_model() != FrictionModel::Cone;
-    match backend {
+    match backend.resolve(problem) {
         Backend::Simplex => Ok(Box::new(SimplexSolver::new(problem)?)),
-        Backend::Auto if pyramid => Ok(Box::new(SimplexSolver::new(problem)?)),
-        Backend::Auto | Backend::Clarabel => {
-            Ok(Box::new(ClarabelSolver::new(problem, PyramidForm::Facets)?))
-        }
+        _ => Ok(Box::new(ClarabelSolver::new(problem, PyramidForm::Facets)?)),
     }
 }

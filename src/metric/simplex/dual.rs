@@ -35,9 +35,13 @@ use super::lp::StandardLp;
 impl Engine {
     /// Computes the phase-2 reduced costs and moves every boxed nonbasic column whose reduced
     /// cost has the wrong sign to its other bound. True if the basis is then dual feasible (no
-    /// other column has a wrong sign beyond the tolerance), i.e. the dual phase can start.
+    /// other column has a wrong sign beyond the tolerance), i.e. the dual phase can start. A
+    /// basis without α (a cold start) never is: α is free with `d_α = −1`.
     #[inline(always)]
     pub(super) fn dual_feasible_start(&mut self, lp: &StandardLp) -> bool {
+        if self.alpha_row.is_none() {
+            return false;
+        }
         self.price_from_scratch(lp, false);
         let wrong = |e: &Engine, j: usize| {
             let d = e.d[j];

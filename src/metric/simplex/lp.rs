@@ -120,6 +120,17 @@ impl EdgeGroup {
 }
 
 impl StandardLp {
+    /// The number of rows of `problem`'s LP: 6 wrench rows, one per joint, one per normal-force
+    /// cap and two per soft contact.
+    pub fn row_count(problem: &Problem) -> usize {
+        let caps = problem
+            .contacts()
+            .iter()
+            .filter(|c| c.max_normal_force.is_some())
+            .count();
+        6 + problem.dof() + caps + 2 * problem.soft_contact_count()
+    }
+
     /// Builds the LP of `problem` (its pyramid must not be a cone) with α column `−e_1`.
     pub fn new(problem: &Problem) -> Self {
         let layout = VariableLayout::new(problem, PyramidForm::Edges);
@@ -151,6 +162,7 @@ impl StandardLp {
             }
         }
         let rows = equality_rows + inequalities.len();
+        debug_assert_eq!(rows, Self::row_count(problem));
         let cols = n_layout + inequalities.len();
         let mut a = vec![0.0; rows * cols];
         for r in 0..equality_rows {

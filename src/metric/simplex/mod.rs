@@ -125,6 +125,12 @@ impl SimplexSolver {
         (self.lp.rows, self.lp.cols)
     }
 
+    /// The number of rows the LP of `problem` has (see [`SimplexSolver::lp_shape`]), without
+    /// building it.
+    pub fn lp_rows(problem: &Problem) -> usize {
+        StandardLp::row_count(problem)
+    }
+
     /// Counters of the work done so far.
     pub fn stats(&self) -> SimplexStats {
         let c = self.engine.counters();
