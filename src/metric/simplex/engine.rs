@@ -24,7 +24,7 @@
 //! - The iteration loops and everything they call are inlined into two builds of [`Engine::run`]:
 //!   baseline and AVX2 + FMA, chosen once per engine.
 
-use super::inverse::BasisInverse;
+use super::inverse::{BasisColumn, BasisInverse};
 use super::kernels::{argmax_positive, axpy, has_avx2_fma};
 use super::lp::StandardLp;
 use crate::metric::layout::ALPHA;
@@ -144,6 +144,9 @@ pub struct Engine {
     devex: Vec<f64>,
     /// Dual Devex weights of the rows.
     pub(super) row_weights: Vec<f64>,
+    /// Scratch of a refactorisation: each basic variable's new row, the old basis.
+    positions: Vec<usize>,
+    spare: Vec<usize>,
     /// The basic values are within their bounds (checked since they were last recomputed).
     pub(super) known_feasible: bool,
     /// Run the AVX2 + FMA build.
@@ -189,6 +192,8 @@ impl Engine {
             ray: vec![0.0; n],
             devex: vec![1.0; lp.cols],
             row_weights: vec![1.0; m],
+            positions: vec![0; m],
+            spare: vec![0; m],
             known_feasible: false,
             avx2: has_avx2_fma(),
             stale_inverse: false,
@@ -359,24 +364,38 @@ impl Engine {
         }
     }
 
-    /// Recomputes `B⁻¹` from the basis. Returns false if the basis is numerically singular.
+    /// Recomputes `B⁻¹` from the basis, which may reorder the basic variables among the rows
+    /// (their values are then stale until [`Engine::compute_basic_values`]). Returns false if the
+    /// basis is numerically singular.
     #[inline(always)]
     fn refactor(&mut self, lp: &StandardLp) -> bool {
         self.counters.refactorizations += 1;
         self.since_refactor = 0;
         self.d_valid = false;
         let (basis, cols) = (&self.basis, self.cols);
-        self.inverse.invert(|i, col| {
-            let j = basis[i];
-            if j < cols {
-                let (rows, vals) = lp.column(j);
-                for (&r, &v) in rows.iter().zip(vals) {
-                    col[r] = v;
+        let ok = self.inverse.invert(
+            |i| {
+                let j = basis[i];
+                if j < cols {
+                    let (rows, vals) = lp.column(j);
+                    BasisColumn::Sparse(rows, vals)
+                } else {
+                    BasisColumn::Unit(j - cols)
                 }
-            } else {
-                col[j - cols] = 1.0;
-            }
-        })
+            },
+            &mut self.positions,
+        );
+        if !ok {
+            return false;
+        }
+        self.spare.copy_from_slice(&self.basis);
+        self.alpha_row = None;
+        for i in 0..self.m {
+            let (r, j) = (self.positions[i], self.spare[i]);
+            self.set_basic(r, j, 0.0);
+        }
+        self.row_weights.iter_mut().for_each(|g| *g = 1.0);
+        true
     }
 
     /// `x_B = B⁻¹ (b − N x_N)`.

@@ -5,7 +5,7 @@
 //! - `row`: `ρ = e_rᵀ B⁻¹`, the pivot row's multipliers and (at α's row) the duals;
 //! - `btran`: `y = B⁻ᵀ c`, the duals of basic costs `c`;
 //! - `eta_update`: `B⁻¹ ← E B⁻¹` when column r of `B` is replaced by a column with image `w`;
-//! - `invert`: Gauss–Jordan elimination with partial pivoting, from scratch.
+//! - `invert`: from scratch, as a product of eta steps from the identity (below).
 //!
 //! All of them are `#[inline(always)]` so that they take the instruction set of the caller (see
 //! [`super::kernels`]).
@@ -17,8 +17,10 @@ use super::kernels::{axpy, dot};
 pub struct BasisInverse {
     m: usize,
     a: Vec<f64>,
-    /// `[B | I]` during [`BasisInverse::invert`].
-    work: Vec<f64>,
+    /// Scratch of [`BasisInverse::invert`]: rows taken, columns by sparsity, an image.
+    taken: Vec<bool>,
+    order: Vec<(usize, usize)>,
+    w: Vec<f64>,
 }
 
 impl BasisInverse {
@@ -27,7 +29,9 @@ impl BasisInverse {
         let mut inverse = BasisInverse {
             m,
             a: vec![0.0; m * m],
-            work: vec![0.0; 2 * m * m],
+            taken: vec![false; m],
+            order: Vec::with_capacity(m),
+            w: vec![0.0; m],
         };
         inverse.set_identity();
         inverse
@@ -112,70 +116,78 @@ impl BasisInverse {
         }
     }
 
-    /// Inverts the basis whose column `i` is written into `column(i, out)` (a dense m-vector,
-    /// zeroed before the call). Returns false if it is numerically singular (the stored inverse
-    /// is then unspecified).
+    /// Inverts the basis whose columns `column(i)` are given, `i < m`, choosing the row of each
+    /// (the basis' order is free): `rows[i]` receives column i's row. Returns false if the basis
+    /// is numerically singular (the stored inverse and `rows` are then unspecified).
+    ///
+    /// Product form: from `B⁻¹ = I` (the basis of unit columns), each column in turn replaces the
+    /// unit column of a row not yet taken by an eta step, the row being the one with the largest
+    /// `|w_r|` of its image `w = B⁻¹ a` (partial pivoting; below `10⁻¹²` of the largest entry of
+    /// `B` the basis counts as singular). A unit column `e_r` keeps row r at no cost, and the other
+    /// columns go sparsest first: the eta steps skip the columns of `B⁻¹` that are zero in the
+    /// pivot row, so while `B⁻¹` is still mostly the identity they cost little. At most `m` eta
+    /// steps of `m²`, against `2m³` for Gauss–Jordan on `[B | I]`, and far fewer on the bases here
+    /// (activation and unit columns, edge columns with one finger's joint rows).
     #[inline(always)]
-    pub fn invert(&mut self, mut column: impl FnMut(usize, &mut [f64])) -> bool {
+    pub fn invert<'a>(
+        &mut self,
+        mut column: impl FnMut(usize) -> BasisColumn<'a>,
+        rows: &mut [usize],
+    ) -> bool {
         let m = self.m;
-        // work: [B | I] row-major, B in the first block, eliminated in place.
-        let (b, inv) = self.work.split_at_mut(m * m);
-        inv.iter_mut().for_each(|v| *v = 0.0);
-        let col = &mut self.a[..m];
+        self.set_identity();
+        self.taken.iter_mut().for_each(|t| *t = false);
+        self.order.clear();
+        let mut scale = 0.0f64;
         for i in 0..m {
-            col.iter_mut().for_each(|v| *v = 0.0);
-            column(i, col);
-            for (r, &v) in col.iter().enumerate() {
-                b[r * m + i] = v;
-            }
-            inv[i * m + i] = 1.0;
-        }
-        let scale = b.iter().fold(0.0f64, |s, v| s.max(v.abs())).max(1e-300);
-        for k in 0..m {
-            let mut p = k;
-            for r in k + 1..m {
-                if b[r * m + k].abs() > b[p * m + k].abs() {
-                    p = r;
+            match column(i) {
+                BasisColumn::Unit(r) if !self.taken[r] => {
+                    self.taken[r] = true;
+                    rows[i] = r;
+                    scale = scale.max(1.0);
+                }
+                BasisColumn::Unit(_) => return false,
+                BasisColumn::Sparse(_, vals) => {
+                    scale = vals.iter().fold(scale, |s, v| s.max(v.abs()));
+                    self.order.push((vals.len(), i));
                 }
             }
-            let pivot = b[p * m + k];
-            if pivot.abs() <= 1e-12 * scale {
+        }
+        self.order.sort_unstable();
+        let tolerance = 1e-12 * scale.max(1e-300);
+        for k in 0..self.order.len() {
+            let i = self.order[k].1;
+            let BasisColumn::Sparse(rs, vals) = column(i) else {
+                unreachable!("unit columns are placed first")
+            };
+            let mut w = std::mem::take(&mut self.w);
+            self.ftran(rs, vals, &mut w);
+            let mut best = (tolerance, None);
+            for (r, &v) in w.iter().enumerate() {
+                if !self.taken[r] && v.abs() > best.0 {
+                    best = (v.abs(), Some(r));
+                }
+            }
+            let Some(r) = best.1 else {
+                self.w = w;
                 return false;
-            }
-            if p != k {
-                for c in 0..m {
-                    b.swap(k * m + c, p * m + c);
-                    inv.swap(k * m + c, p * m + c);
-                }
-            }
-            let d = 1.0 / pivot;
-            b[k * m..(k + 1) * m].iter_mut().for_each(|v| *v *= d);
-            inv[k * m..(k + 1) * m].iter_mut().for_each(|v| *v *= d);
-            for r in 0..m {
-                let f = b[r * m + k];
-                if r == k || f == 0.0 {
-                    continue;
-                }
-                for block in [&mut *b, &mut *inv] {
-                    let (lo, hi) = (r.min(k), r.max(k));
-                    let (head, tail) = block.split_at_mut(hi * m);
-                    let (target, source) = if r < k {
-                        (&mut head[lo * m..(lo + 1) * m], &tail[..m])
-                    } else {
-                        (&mut tail[..m], &head[lo * m..(lo + 1) * m])
-                    };
-                    axpy(-f, source, target);
-                }
-            }
-        }
-        // inv is B⁻¹ row-major; store it column-major.
-        for i in 0..m {
-            for c in 0..m {
-                self.a[c * m + i] = inv[i * m + c];
-            }
+            };
+            self.eta_update(r, &w);
+            self.w = w;
+            self.taken[r] = true;
+            rows[i] = r;
         }
         true
     }
+}
+
+/// A column of a basis, for [`BasisInverse::invert`].
+#[derive(Debug, Clone, Copy)]
+pub enum BasisColumn<'a> {
+    /// The unit column `e_r`.
+    Unit(usize),
+    /// A sparse column: row indices and values.
+    Sparse(&'a [usize], &'a [f64]),
 }
 
 #[cfg(test)]
@@ -197,29 +209,44 @@ mod tests {
             .collect()
     }
 
-    fn inverted() -> BasisInverse {
-        let b = matrix();
+    const ROWS: [usize; 5] = [0, 1, 2, 3, 4];
+
+    /// The inverse of `b` (column-major, 5 × 5) and the row of each column.
+    fn invert(b: &[f64]) -> Option<(BasisInverse, [usize; 5])> {
         let mut inverse = BasisInverse::new(5);
-        assert!(inverse.invert(|i, col| col.copy_from_slice(&b[i * 5..(i + 1) * 5])));
-        inverse
+        let mut rows = [0; 5];
+        let ok = inverse.invert(
+            |i| BasisColumn::Sparse(&ROWS, &b[i * 5..(i + 1) * 5]),
+            &mut rows,
+        );
+        ok.then_some((inverse, rows))
+    }
+
+    /// `B⁻¹ B` with the columns at their rows: the identity if `inverse` is right.
+    fn check(inverse: &BasisInverse, b: &[f64], rows: &[usize; 5]) {
+        let mut w = vec![0.0; 5];
+        for c in 0..5 {
+            inverse.ftran(&ROWS, &b[c * 5..(c + 1) * 5], &mut w);
+            for (i, v) in w.iter().enumerate() {
+                assert!(
+                    (v - f64::from(u8::from(i == rows[c]))).abs() < 1e-12,
+                    "{w:?}"
+                );
+            }
+        }
     }
 
     #[test]
     fn invert_and_products_agree_with_the_matrix() {
-        let (b, inverse) = (matrix(), inverted());
-        let mut w = vec![0.0; 5];
-        for c in 0..5 {
-            // B⁻¹ (B e_c) = e_c.
-            let rows: Vec<usize> = (0..5).collect();
-            inverse.ftran(&rows, &b[c * 5..(c + 1) * 5], &mut w);
-            for (i, v) in w.iter().enumerate() {
-                assert!((v - f64::from(u8::from(i == c))).abs() < 1e-12);
-            }
-        }
-        // (e_2ᵀ B⁻¹) B = e_2ᵀ, and btran of e_2 is the same row.
+        let b = matrix();
+        let (inverse, rows) = invert(&b).unwrap();
+        check(&inverse, &b, &rows);
+        // (e_rᵀ B⁻¹) B = e_kᵀ for the column k at row r, and btran of e_r is the same row.
         let (mut row, mut y) = (vec![0.0; 5], vec![0.0; 5]);
-        inverse.row(2, &mut row);
-        inverse.btran(&[0.0, 0.0, 1.0, 0.0, 0.0], &mut y);
+        inverse.row(rows[2], &mut row);
+        let mut unit = [0.0; 5];
+        unit[rows[2]] = 1.0;
+        inverse.btran(&unit, &mut y);
         for c in 0..5 {
             let v: f64 = (0..5).map(|i| row[i] * b[c * 5 + i]).sum();
             assert!((v - f64::from(u8::from(c == 2))).abs() < 1e-12);
@@ -228,24 +255,47 @@ mod tests {
     }
 
     #[test]
-    fn eta_update_matches_a_fresh_inverse() {
+    fn unit_columns_keep_their_rows() {
+        // Columns: e_3, a dense column, e_0, two more dense ones.
+        let b = matrix();
+        let mut inverse = BasisInverse::new(5);
+        let mut rows = [9; 5];
+        let ok = inverse.invert(
+            |i| match i {
+                0 => BasisColumn::Unit(3),
+                2 => BasisColumn::Unit(0),
+                _ => BasisColumn::Sparse(&ROWS, &b[i * 5..(i + 1) * 5]),
+            },
+            &mut rows,
+        );
+        assert!(ok);
+        assert_eq!((rows[0], rows[2]), (3, 0));
+        let mut full = b.clone();
+        full[..5].copy_from_slice(&[0.0, 0.0, 0.0, 1.0, 0.0]);
+        full[10..15].copy_from_slice(&[1.0, 0.0, 0.0, 0.0, 0.0]);
+        check(&inverse, &full, &rows);
+    }
+
+    #[test]
+    fn eta_update_replaces_the_column_at_its_row() {
         let mut b = matrix();
-        let mut inverse = inverted();
+        let (mut inverse, rows) = invert(&b).unwrap();
         let a = [1.0, -2.0, 0.5, 3.0, 0.25];
         let mut w = vec![0.0; 5];
         inverse.ftran_dense(&a, &mut w);
         inverse.eta_update(3, &w);
-        b[15..20].copy_from_slice(&a);
-        let mut fresh = BasisInverse::new(5);
-        assert!(fresh.invert(|i, col| col.copy_from_slice(&b[i * 5..(i + 1) * 5])));
-        for (x, y) in inverse.entries().iter().zip(fresh.entries()) {
-            assert!((x - y).abs() < 1e-12);
-        }
+        // The column that sat at row 3 is now `a`.
+        let replaced = rows.iter().position(|&r| r == 3).unwrap();
+        b[replaced * 5..(replaced + 1) * 5].copy_from_slice(&a);
+        check(&inverse, &b, &rows);
     }
 
     #[test]
     fn singular_bases_are_reported() {
         let mut inverse = BasisInverse::new(3);
-        assert!(!inverse.invert(|i, col| col[0] = 1.0 + i as f64));
+        let vals = [1.0, 2.0, 3.0];
+        let mut rows = [0; 3];
+        assert!(!inverse.invert(|i| BasisColumn::Sparse(&[0], &vals[i..i + 1]), &mut rows));
+        assert!(!inverse.invert(|_| BasisColumn::Unit(1), &mut rows));
     }
 }
