@@ -134,16 +134,15 @@ impl BasisInverse {
         mut column: impl FnMut(usize) -> BasisColumn<'a>,
         rows: &mut [usize],
     ) -> bool {
-        let m = self.m;
         self.set_identity();
         self.taken.iter_mut().for_each(|t| *t = false);
         self.order.clear();
         let mut scale = 0.0f64;
-        for i in 0..m {
+        for (i, row) in rows.iter_mut().enumerate().take(self.m) {
             match column(i) {
                 BasisColumn::Unit(r) if !self.taken[r] => {
                     self.taken[r] = true;
-                    rows[i] = r;
+                    *row = r;
                     scale = scale.max(1.0);
                 }
                 BasisColumn::Unit(_) => return false,
