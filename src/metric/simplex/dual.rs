@@ -190,6 +190,11 @@ impl Engine {
     /// flipping boxed columns, while the slope (starting at `slope`) stays positive; returns the
     /// entering column, or `None` if the breakpoints run out. The flips' effect on `x_B` is
     /// applied here.
+    ///
+    /// A group holds the breakpoints whose exact ratio `d_j/a_j` is at most the least relaxed
+    /// ratio θ. The breakpoint that attains θ is always among them (its exact ratio is below its
+    /// relaxed one, also when its reduced cost has the wrong sign and both are negative), so
+    /// every pass enters a column or flips at least one: the loop ends.
     #[inline(always)]
     fn bound_flipping(&mut self, sigma: f64, mut slope: f64, lp: &StandardLp) -> Option<usize> {
         let mut flipped = false;
@@ -245,5 +250,49 @@ impl Engine {
             axpy(-1.0, &self.rho, &mut self.xb);
         }
         entering
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::super::engine::{At, Engine, TOL_DUAL};
+    use super::super::lp::StandardLp;
+    use crate::metric::instances::{random_hand_problem, InstanceSize};
+    use crate::metric::FrictionModel;
+
+    /// An engine at its cold start, a pivot row and reduced costs written by hand over two
+    /// nonbasic activation columns (boxed, at 0) and one edge column (unboxed).
+    fn setup(d: [f64; 3]) -> (StandardLp, Engine, [usize; 3]) {
+        let p = random_hand_problem(InstanceSize::FOUR_FINGERS, FrictionModel::default(), 1);
+        let lp = StandardLp::new(&p);
+        let mut e = Engine::new(&lp);
+        e.cold_start(&lp);
+        let mut free =
+            (lp.layout.activation_offset..lp.layout.len).filter(|&j| e.at[j] == At::Lower);
+        let columns = [free.next().unwrap(), free.next().unwrap(), 1];
+        e.pivot_row.iter_mut().for_each(|v| *v = 0.0);
+        e.d.iter_mut().for_each(|v| *v = 0.0);
+        for ((&j, a), d) in columns.iter().zip([1.0, 2.0, 1.0]).zip(d) {
+            e.pivot_row[j] = a;
+            e.d[j] = d;
+        }
+        (lp, e, columns)
+    }
+
+    #[test]
+    fn bound_flipping_passes_boxed_breakpoints_while_the_slope_lasts() {
+        // A reduced cost of the wrong sign beyond the tolerance makes the least relaxed ratio
+        // negative; the ratio test must still move on.
+        let wrong = -1e3 * TOL_DUAL;
+        let (lp, mut e, [a, b, edge]) = setup([wrong, 0.5, 1.0]);
+        e.dual_ratios(1.0);
+        // Slope 0.5: passing column a (|α| 1, range 1) would take 1 > 0.5, so a enters.
+        assert_eq!(e.bound_flipping(1.0, 0.5, &lp), Some(a));
+        // Slope 10: a and then b (|α| 2, range 1) are flipped, the edge column enters.
+        let (lp, mut e, _) = setup([wrong, 0.5, 1.0]);
+        e.dual_ratios(1.0);
+        assert_eq!(e.bound_flipping(1.0, 10.0, &lp), Some(edge));
+        assert_eq!((e.at[a], e.at[b]), (At::Upper, At::Upper));
+        assert_eq!((e.x[a], e.x[b]), (e.up[a], e.up[b]));
     }
 }
