@@ -38,6 +38,9 @@ struct Agreement {
     /// Directions where clarabel's α was off by more than the tolerance while the simplex's
     /// optimum is feasible and certified by a duality gap below 1e-9 (clarabel's inaccuracy).
     adjudicated: usize,
+    /// The largest difference of α between the back ends over the other optimal directions,
+    /// relative to the larger of |α| and the grasp's force scale.
+    max_relative: f64,
 }
 
 /// Compares the back ends over `directions` random task wrenches and contact 0's push, the
@@ -84,20 +87,24 @@ fn compare(problem: &Problem, seed: u64, directions: usize) -> Result<Agreement,
         .iter()
         .filter_map(|p| p.2)
         .fold(1.0, |m: f64, a| m.max(a.abs()));
-    let mut adjudicated = 0;
+    let (mut adjudicated, mut max_relative) = (0, 0.0f64);
     for (s, a, b, certified) in pairs {
         if let (Some(x), Some(y)) = (a, b) {
-            if (x - y).abs() > 1e-7 * force_scale.max(x.abs()) {
+            let relative = (x - y).abs() / force_scale.max(x.abs());
+            if relative > 1e-7 {
                 if !certified {
                     return Err(format!("alpha {x} (clarabel) vs {y} (simplex) along {s:?}"));
                 }
                 adjudicated += 1;
+            } else {
+                max_relative = max_relative.max(relative);
             }
         }
     }
     Ok(Agreement {
         directions: task.len(),
         adjudicated,
+        max_relative,
     })
 }
 
@@ -116,6 +123,7 @@ fn agreement_run(instances: u64, directions: usize) -> Agreement {
                 .unwrap_or_else(|e| panic!("{size:?} seed {seed} variant {kind}: {e}"));
             total.directions += a.directions;
             total.adjudicated += a.adjudicated;
+            total.max_relative = total.max_relative.max(a.max_relative);
         }
     }
     println!("{total:?}");
