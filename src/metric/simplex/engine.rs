@@ -1,21 +1,18 @@
 //! A dense bounded-variable simplex for small LPs `min cᵀx  s.t.  A x = b,  l ≤ x ≤ u`, with an
-//! explicit basis inverse, a dual phase for dual-feasible starts, a composite primal phase 1 that
-//! starts from any basis, and warm starts.
+//! explicit basis inverse and warm starts: the engine's state, its starts and what its phases
+//! share.
 //!
 //! - Variables: the LP's columns, then one artificial per equality row without a slack (the unit
 //!   column `e_r`, fixed at 0). The cold basis is the crash basis of [`super::crash`]: activation
 //!   columns in the joint rows, artificials and slacks elsewhere.
 //! - Only α (column 0) has a cost: phase 2 minimises `−α`, so the duals are
 //!   `y = −(row of B⁻¹ at α's position)` and `d = c − Aᵀy`.
-//! - A start whose reduced costs have the optimal signs (after moving boxed columns to the bound
-//!   their sign asks for) runs the dual simplex of [`super::dual`] to primal feasibility; then,
-//!   and for every other start, the primal simplex runs to the end. Its phase 1 minimises the sum
-//!   of the basic variables' bound violations (cost −1 below the lower bound, +1 above the upper
-//!   one, recomputed every iteration), so an infeasible start is repaired where it stands.
-//! - After each pivot the reduced costs are updated from the pivot row `α_r = e_rᵀ B⁻¹ A` as
-//!   `d ← d − (d_q/α_rq) α_r`; Devex pricing (largest `d_j²/γ_j`); Harris' two-pass ratio test
-//!   with bound flips; after a long run of degenerate pivots, Bland's smallest-index rule until
-//!   progress resumes (anti-cycling).
+//! - [`Engine::run`]: a start whose reduced costs have the optimal signs (after moving boxed
+//!   columns to the bound their sign asks for) runs the dual simplex of [`super::dual`] to
+//!   primal feasibility; then, and for every other start, the primal simplex of
+//!   [`super::primal`] runs to the end. [`super::certificate`] checks what they found.
+//! - After each pivot ([`Engine::pivot`], shared by both) the reduced costs are updated from the
+//!   pivot row `α_r = e_rᵀ B⁻¹ A` as `d ← d − (d_q/α_rq) α_r`, with the Devex weights.
 //! - Per-column state that the pricing loops read (reduced costs, weights, whether a column may
 //!   rise or fall) is kept in flat `f64` arrays and the basic variables' values and bounds by
 //!   row, so that the loops are branch-free and vectorise.
@@ -25,7 +22,7 @@
 //!   baseline and AVX2 + FMA, chosen once per engine.
 
 use super::inverse::{BasisColumn, BasisInverse};
-use super::kernels::{argmax_positive, axpy, has_avx2_fma};
+use super::kernels::has_avx2_fma;
 use super::lp::StandardLp;
 use crate::metric::layout::ALPHA;
 
@@ -102,7 +99,7 @@ pub struct Engine {
     pub(super) m: usize,
     pub(super) cols: usize,
     pub(super) inverse: BasisInverse,
-    pub(super) since_refactor: usize,
+    since_refactor: usize,
     pub(super) basis: Vec<usize>,
     /// Row of α in the basis, if basic.
     pub(super) alpha_row: Option<usize>,
@@ -132,16 +129,16 @@ pub struct Engine {
     /// A row of `B⁻¹`, or duals.
     pub(super) rho: Vec<f64>,
     /// Phase-1 costs of the basic variables.
-    cost: Vec<f64>,
+    pub(super) cost: Vec<f64>,
     /// An m-vector of scratch space.
     pub(super) work: Vec<f64>,
     /// Pricing scores (and dual ratios) of the LP's columns.
     pub(super) score: Vec<f64>,
     /// Primal ratios of the rows.
-    ratios: Vec<f64>,
-    ray: Vec<f64>,
+    pub(super) ratios: Vec<f64>,
+    pub(super) ray: Vec<f64>,
     /// Devex reference weights of the LP's columns.
-    devex: Vec<f64>,
+    pub(super) devex: Vec<f64>,
     /// Dual Devex weights of the rows.
     pub(super) row_weights: Vec<f64>,
     /// Scratch of a refactorisation: each basic variable's new row, the old basis.
@@ -511,31 +508,6 @@ impl Engine {
         self.compute_basic_values(lp);
     }
 
-    /// Phase-1 costs of the basic variables (into `cost`); true if any is infeasible.
-    #[inline(always)]
-    fn phase_one_costs(&mut self) -> bool {
-        let mut any = 0.0f64;
-        for (((c, &x), &l), &u) in self
-            .cost
-            .iter_mut()
-            .zip(&self.xb)
-            .zip(&self.lb)
-            .zip(&self.ub)
-        {
-            let below = x < l - TOL_PRIMAL * (1.0 + l.abs());
-            let above = x > u + TOL_PRIMAL * (1.0 + u.abs());
-            *c = if below {
-                -1.0
-            } else if above {
-                1.0
-            } else {
-                0.0
-            };
-            any += c.abs();
-        }
-        any > 0.0
-    }
-
     /// Recomputes the reduced costs `d = c − Aᵀ y` from the duals of the current phase.
     #[inline(always)]
     pub(super) fn price_from_scratch(&mut self, lp: &StandardLp, phase1: bool) {
@@ -553,36 +525,6 @@ impl Engine {
             self.d[ALPHA] -= 1.0;
         }
         self.d_valid = !phase1;
-    }
-
-    /// The entering column and its direction of motion, by Devex (or, in `bland` mode, the
-    /// first eligible column): the largest `v_j²/γ_j` with `v_j = max(−d_j rise_j, d_j fall_j)`
-    /// above the dual tolerance.
-    #[inline(always)]
-    fn choose_entering(&mut self, bland: bool) -> Option<(usize, f64)> {
-        let columns = self
-            .score
-            .iter_mut()
-            .zip(&self.d)
-            .zip(&self.rise)
-            .zip(&self.fall)
-            .zip(&self.devex);
-        for ((((score, &d), &rise), &fall), &g) in columns {
-            let (up, down) = (-d * rise, d * fall);
-            let v = if up > down { up } else { down };
-            *score = if v > TOL_DUAL { v * v / g } else { 0.0 };
-        }
-        let q = if bland {
-            self.score.iter().position(|&s| s > 0.0)
-        } else {
-            argmax_positive(&self.score)
-        }?;
-        let dir = if -self.d[q] * self.rise[q] > self.d[q] * self.fall[q] {
-            1.0
-        } else {
-            -1.0
-        };
-        Some((q, dir))
     }
 
     /// Runs the simplex from the current basis (after [`Engine::cold_start`] or
@@ -629,155 +571,6 @@ impl Engine {
         }
         self.compute_basic_values(lp);
         true
-    }
-
-    /// The primal simplex (composite phase 1, then phase 2) from the current basis.
-    #[inline(always)]
-    fn primal(
-        &mut self,
-        lp: &StandardLp,
-        max_iterations: usize,
-        iterations: &mut usize,
-    ) -> EngineOutcome {
-        let degenerate_limit = 2 * self.m + 20;
-        let mut degenerate = 0;
-        while *iterations < max_iterations {
-            *iterations += 1;
-            if !self.refactor_if_due(lp) {
-                return EngineOutcome::Failed;
-            }
-            let phase1 = !self.known_feasible && self.phase_one_costs();
-            self.known_feasible = !phase1;
-            if phase1 || !self.d_valid {
-                self.price_from_scratch(lp, phase1);
-            }
-            let bland = degenerate >= degenerate_limit;
-            let Some((q, dir)) = self.choose_entering(bland) else {
-                return if phase1 {
-                    EngineOutcome::Infeasible
-                } else {
-                    EngineOutcome::Optimal
-                };
-            };
-            self.ftran(lp, q);
-            let (lq, uq) = (self.lo[q], self.up[q]);
-            let flip = uq - lq; // +∞ unless both bounds are finite
-            match self.primal_ratio_test(dir, phase1, flip, bland) {
-                None if flip.is_finite() => {
-                    // The entering variable reaches its other bound first.
-                    axpy(-dir * flip, &self.w, &mut self.xb);
-                    let (target, at) = if dir > 0.0 {
-                        (uq, At::Upper)
-                    } else {
-                        (lq, At::Lower)
-                    };
-                    self.x[q] = target;
-                    self.set_nonbasic(q, at);
-                    self.counters.flips += 1;
-                    degenerate = 0;
-                }
-                None => {
-                    if phase1 {
-                        return EngineOutcome::Failed;
-                    }
-                    self.ray.iter_mut().for_each(|v| *v = 0.0);
-                    self.ray[q] = dir;
-                    for i in 0..self.m {
-                        self.ray[self.basis[i]] = -dir * self.w[i];
-                    }
-                    return EngineOutcome::Unbounded;
-                }
-                Some((r, step, to_upper)) => {
-                    let step = step.max(0.0);
-                    degenerate = if step <= TOL_PRIMAL {
-                        degenerate + 1
-                    } else {
-                        0
-                    };
-                    axpy(-dir * step, &self.w, &mut self.xb);
-                    let out = self.basis[r];
-                    let (lo, uo) = (self.lo[out], self.up[out]);
-                    let (value, at) = match (to_upper, lo != uo) {
-                        (true, true) => (uo, At::Upper),
-                        (true, false) => (uo, At::Lower),
-                        (false, _) => (lo, At::Lower),
-                    };
-                    self.compute_pivot_row(lp, r);
-                    let entering_value = self.x[q] + dir * step;
-                    self.pivot(q, r, entering_value, value, at);
-                    self.d_valid = self.d_valid && !phase1;
-                }
-            }
-        }
-        EngineOutcome::Failed
-    }
-
-    /// Harris' ratio test: pass 1 finds the largest step with bounds relaxed by the tolerance;
-    /// pass 2 takes, among the rows that block within it, the largest pivot (in `bland` mode the
-    /// smallest variable index). `None` if nothing blocks before the entering variable's own
-    /// bound flip (or at all); else `(row, step, whether it leaves at its upper bound)`.
-    ///
-    /// Row i's basic variable changes at rate `δ_i = −dir w_i` per unit step. Rising, it meets
-    /// its upper bound, or (in phase 1, cost −1) the lower bound it is below; falling, its lower
-    /// bound, or the upper bound it is above. A variable outside its bounds moving away from them
-    /// never blocks: phase 1 only asks that it not get worse.
-    #[inline(always)]
-    fn primal_ratio_test(
-        &mut self,
-        dir: f64,
-        phase1: bool,
-        flip: f64,
-        bland: bool,
-    ) -> Option<(usize, f64, bool)> {
-        let mut theta_max = f64::INFINITY;
-        for i in 0..self.m {
-            let delta = -dir * self.w[i];
-            let c = if phase1 { self.cost[i] } else { 0.0 };
-            let (x, l, u) = (self.xb[i], self.lb[i], self.ub[i]);
-            let rising = delta > 0.0;
-            let bound = match (rising, c < 0.0, c > 0.0) {
-                (true, true, _) => l,
-                (true, false, _) => u,
-                (false, _, true) => u,
-                (false, _, false) => l,
-            };
-            let slack = if rising { bound - x } else { x - bound };
-            let away = (rising && c > 0.0) || (!rising && c < 0.0);
-            let rate = delta.abs();
-            let blocks = rate > TOL_PIVOT && !away && bound.is_finite();
-            self.ratios[i] = if blocks { slack / rate } else { f64::INFINITY };
-            let relaxed = (slack + TOL_PRIMAL * (1.0 + x.abs())) / rate;
-            theta_max = if blocks && relaxed < theta_max {
-                relaxed
-            } else {
-                theta_max
-            };
-        }
-        if flip <= theta_max {
-            return None;
-        }
-        let mut leave: Option<usize> = None;
-        let mut best_rate = 0.0;
-        for i in 0..self.m {
-            if self.ratios[i] > theta_max {
-                continue;
-            }
-            let rate = self.w[i].abs();
-            let better = match leave {
-                None => true,
-                Some(k) if bland => self.basis[i] < self.basis[k],
-                Some(_) => rate > best_rate,
-            };
-            if better {
-                leave = Some(i);
-                best_rate = rate;
-            }
-        }
-        let r = leave?;
-        let rising = -dir * self.w[r] > 0.0;
-        let c = if phase1 { self.cost[r] } else { 0.0 };
-        let to_upper = if rising { c >= 0.0 } else { c > 0.0 };
-        Some((r, self.ratios[r], to_upper))
     }
 
     /// The pivot row `α_r = e_rᵀ B⁻¹ A` over the LP's columns, into `pivot_row`.
@@ -828,130 +621,6 @@ impl Engine {
         self.inverse.eta_update(r, &self.w);
         self.since_refactor += 1;
         self.counters.pivots += 1;
-    }
-
-    /// The relative duality gap of the current point, a certificate of optimality computed
-    /// afresh from the LP's data.
-    ///
-    /// For any duals `y`, weak duality bounds the optimum of `min cᵀx, Ax = b, l ≤ x ≤ u` from
-    /// below by `D(y) = bᵀy + Σ_j min(d_j l_j, d_j u_j)` with `d = c − Aᵀy` (−∞ if some `d_j`
-    /// needs an infinite bound). With the basis' duals `y = c_Bᵀ B⁻¹` (here `−` the row of `B⁻¹`
-    /// at α) and the primal value `P = −α`, the gap `(P − D) / (1 + |P| + |D|)` is 0 at an exact
-    /// optimum; a rounding-level gap proves the point optimal whatever path led to it.
-    pub fn duality_gap(&mut self, lp: &StandardLp) -> f64 {
-        match self.alpha_row {
-            Some(r) => {
-                self.inverse.row(r, &mut self.rho);
-                self.rho.iter_mut().for_each(|v| *v = -*v);
-            }
-            None => self.rho.iter_mut().for_each(|v| *v = 0.0),
-        }
-        let y = &self.rho;
-        lp.transposed_product(y, &mut self.score);
-        let primal = -self.x[ALPHA];
-        let mut dual: f64 = lp.b.iter().zip(y).map(|(b, y)| b * y).sum();
-        let scale = 1.0 + y.iter().fold(0.0f64, |s, v| s.max(v.abs()));
-        // d = c − Aᵀy: the LP's columns, then the artificials' unit columns.
-        let d = self.score.iter().map(|v| -v).chain(y.iter().map(|v| -v));
-        for (j, mut d) in d.take(self.cols + lp.equality_rows).enumerate() {
-            if j == ALPHA {
-                d -= 1.0;
-            }
-            if d.abs() <= TOL_DUAL * scale {
-                continue;
-            }
-            let bound = if d > 0.0 { self.lo[j] } else { self.up[j] };
-            if !bound.is_finite() {
-                return f64::INFINITY;
-            }
-            dual += d * bound;
-        }
-        (primal - dual).abs() / (1.0 + primal.abs() + dual.abs())
-    }
-
-    /// The largest violation of `A x = b` and of the bounds at the current values, each relative
-    /// to `1 +` the magnitude of the terms involved.
-    pub fn residual(&mut self, lp: &StandardLp) -> f64 {
-        let m = self.m;
-        let sum = &mut self.work;
-        let mag = &mut self.rho;
-        sum.iter_mut().for_each(|v| *v = 0.0);
-        for (r, v) in mag.iter_mut().enumerate() {
-            *v = 1.0 + lp.b[r].abs();
-        }
-        for j in 0..self.cols {
-            let xj = self.x[j];
-            if xj != 0.0 {
-                let (rows, vals) = lp.column(j);
-                for (&r, &v) in rows.iter().zip(vals) {
-                    sum[r] += v * xj;
-                    mag[r] += (v * xj).abs();
-                }
-            }
-        }
-        let mut worst: f64 = 0.0;
-        for r in 0..m {
-            let artificial = if r < lp.equality_rows {
-                self.x[self.cols + r]
-            } else {
-                0.0
-            };
-            worst = worst.max((sum[r] + artificial - lp.b[r]).abs() / mag[r]);
-        }
-        for j in 0..self.cols + lp.equality_rows {
-            let (l, u) = (self.lo[j], self.up[j]);
-            let xj = self.x[j];
-            worst = worst
-                .max((l - xj) / (1.0 + l.abs()))
-                .max((xj - u) / (1.0 + u.abs()));
-        }
-        worst
-    }
-
-    /// How far the last unbounded ray `r` is from a certificate of unboundedness, with `r`
-    /// scaled to `max |r_j| = 1`: the largest of `|(A r)_i| / (1 + Σ_j |a_ij r_j|)`, the rise of
-    /// any variable with a finite upper bound and the fall of any with a finite lower bound; +∞
-    /// unless α rises along it. With the current point feasible, a rounding-level value proves
-    /// that `x + t r` stays feasible for every `t ≥ 0` while α grows without limit.
-    pub fn ray_violation(&mut self, lp: &StandardLp) -> f64 {
-        let scale = self.ray.iter().fold(0.0f64, |s, v| s.max(v.abs()));
-        let finite = self.ray.iter().all(|v| v.is_finite());
-        if !finite || self.ray[ALPHA] <= TOL_PRIMAL * scale {
-            return f64::INFINITY;
-        }
-        self.ray.iter_mut().for_each(|v| *v /= scale);
-        let (sum, mag) = (&mut self.work, &mut self.rho);
-        for (r, (s, m)) in sum.iter_mut().zip(mag.iter_mut()).enumerate() {
-            let artificial = if r < lp.equality_rows {
-                self.ray[self.cols + r]
-            } else {
-                0.0
-            };
-            (*s, *m) = (artificial, 1.0 + artificial.abs());
-        }
-        for j in 0..self.cols {
-            let rj = self.ray[j];
-            if rj != 0.0 {
-                let (rows, vals) = lp.column(j);
-                for (&r, &v) in rows.iter().zip(vals) {
-                    sum[r] += v * rj;
-                    mag[r] += (v * rj).abs();
-                }
-            }
-        }
-        let mut worst = sum
-            .iter()
-            .zip(mag.iter())
-            .fold(0.0f64, |w, (s, m)| w.max(s.abs() / m));
-        for j in 0..self.cols + lp.equality_rows {
-            let rj = self.ray[j];
-            if rj > 0.0 && self.up[j].is_finite() {
-                worst = worst.max(rj);
-            } else if rj < 0.0 && self.lo[j].is_finite() {
-                worst = worst.max(-rj);
-            }
-        }
-        worst
     }
 
     /// Recomputes `B⁻¹` and the basic values (after a failed residual check).

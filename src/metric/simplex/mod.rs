@@ -12,12 +12,14 @@
 //! hits the iteration limit, is handed to clarabel and counted.
 
 mod cache;
+mod certificate;
 mod crash;
 mod dual;
 mod engine;
 mod inverse;
 mod kernels;
 mod lp;
+mod primal;
 #[cfg(test)]
 mod tests;
 
