@@ -79,10 +79,11 @@ pub trait DirectionSolver {
 /// problem's size; the number of columns (contacts × pyramid sides) matters much less. Measured
 /// with `examples/backend_sizes` (a grasp evaluation: the solver built and 12 directions; seeded
 /// random hands of 2 to 1000 contacts), simplex time / clarabel time at most: 0.6 with 36 rows
-/// (30 joints, up to 8061 columns), 1.1 with 66 rows and 1.9 with 80 rows (60 and 74 joints),
-/// 2.6 with 100 rows (94 joints) and 3.0 with 126 rows (120 joints), the last ones on hands whose
-/// directions are all unbounded (the simplex then pivots about ten times per row before its ray
-/// appears); 0.7 to 0.8 with 84 to 100 rows made of normal-force caps or soft contacts.
+/// (30 joints, up to 8061 columns), 1.1, 1.2 and 1.9 with 66, 72 and 80 rows (60, 66 and 74
+/// joints), 2.6 with 100 rows (94 joints) and 3.0 with 126 rows (120 joints), the larger ones on
+/// hands whose directions are all unbounded (the simplex then pivots about ten times per row
+/// before its ray appears); 0.7 to 0.8 with 84 to 100 rows made of normal-force caps or soft
+/// contacts.
 pub const SIMPLEX_MAX_ROWS: usize = 72;
 
 /// The solver back ends.
