@@ -32,7 +32,8 @@ fn random_qpos(model: &HandModel, rng: &mut ChaCha8Rng) -> Vec<f64> {
             q[j.qpos_address] = rng.random_range(lo..hi);
         }
     }
-    for &(a, b) in &model.joint_inequalities {
+    for i in &model.passive.inequalities {
+        let (a, b) = (i.lesser, i.greater);
         let (ia, ib) = (model.joints[a].qpos_address, model.joints[b].qpos_address);
         q[ia] = q[ia].min(q[ib]);
     }
@@ -69,7 +70,8 @@ fn check_limits(model: &HandModel, q: &[f64]) {
             );
         }
     }
-    for &(a, b) in &model.joint_inequalities {
+    for i in &model.passive.inequalities {
+        let (a, b) = (i.lesser, i.greater);
         let (qa, qb) = (
             q[model.joints[a].qpos_address],
             q[model.joints[b].qpos_address],
@@ -126,6 +128,7 @@ fn reachable_targets_are_met_on_both_hands() {
             };
             let options = FitOptions {
                 fixed_base,
+                inequalities: model.passive.inequalities.clone(),
                 ..FitOptions::default()
             };
             match fit(&model, &targets, start_base, &start, None, &options) {
@@ -193,15 +196,16 @@ fn unreachable_targets_are_reported_with_the_best_pose() {
 #[test]
 fn residual_jacobian_matches_finite_differences() {
     let model = hand("shadow_hand.xml");
-    let scene = Scene::from_parts(
-        model.clone(),
-        project().join("hands/shadow_hand.xml"),
-        &project().join("objects/bottle.obj"),
-        1.0,
-        Isometry3::identity(),
-        Isometry3::identity(),
-    )
-    .unwrap();
+    let scene = Scene::new(std::sync::Arc::new(
+        tendongrasp::grasp::World::from_hand(
+            model.clone(),
+            project().join("hands/shadow_hand.xml"),
+            &project().join("objects/bottle.obj"),
+            1.0,
+            Isometry3::identity(),
+        )
+        .unwrap(),
+    ));
     let mut rng = ChaCha8Rng::seed_from_u64(3);
     let goal = random_qpos(&model, &mut rng);
     let pads = [pad(&model, "th_distal_pad"), pad(&model, "ff_distal_pad")];
@@ -212,7 +216,7 @@ fn residual_jacobian_matches_finite_differences() {
         UnitQuaternion::from_euler_angles(0.2, 0.1, 0.3),
     );
     let obstacle = Some(Obstacle {
-        shape: &scene.object,
+        shape: &scene.world.object,
         pose: Isometry3::identity(),
     });
     let problem = FitProblem::new(
@@ -290,11 +294,109 @@ fn fit_command_writes_the_grasp_and_keeps_existing_files() {
         assert!((w - v.as_f64().unwrap()).abs() < 1e-9, "{name}");
     }
     assert!(written["scores"]["ik_residual"].as_f64().unwrap() < 1e-4);
-    // A second run refuses to overwrite; --force does.
+    // Its metric comes from the targets file; scored with its detected contacts, its Q is
+    // within 5 % of the bundled grasp's (hand-written contacts, normals 3.75° apart).
+    assert_eq!(written["metric"]["torsional_friction"], 0.005);
+    let scored = std::process::Command::new(env!("CARGO_BIN_EXE_tendongrasp"))
+        .args([
+            "score",
+            "--grasp",
+            out.to_str().unwrap(),
+            "--task",
+            "support",
+            "--json",
+        ])
+        .output()
+        .unwrap();
+    let scored: serde_json::Value = serde_json::from_slice(&scored.stdout).unwrap();
+    let (q, recorded) = (
+        scored["quality"].as_f64().unwrap(),
+        bundled["scores"]["quality"].as_f64().unwrap(),
+    );
+    assert!(
+        (q - recorded).abs() <= 0.05 * recorded,
+        "{q} against {recorded}"
+    );
+    // A second run refuses to overwrite; --force does, and --json reports the fit.
     let second = fit(&[]);
     assert!(!second.status.success());
     assert!(String::from_utf8_lossy(&second.stderr).contains("--force"));
-    assert!(fit(&["--force"]).status.success());
+    let forced = fit(&["--force", "--json"]);
+    assert!(forced.status.success());
+    let report: serde_json::Value = serde_json::from_slice(&forced.stdout).unwrap();
+    assert_eq!(report["pads"].as_array().unwrap().len(), 2);
+    assert!(report["pads"][0]["position_error"].as_f64().unwrap() < 1e-4);
+    assert_eq!(report["contacts"].as_array().unwrap().len(), 2);
+    assert!(report["iterations"].as_u64().unwrap() <= report["max_iterations"].as_u64().unwrap());
+    // The output may not be an input.
+    let targets = project().join("grasps/shadow_pinch_bottle.targets.json");
+    let clash = std::process::Command::new(env!("CARGO_BIN_EXE_tendongrasp"))
+        .args([
+            "fit",
+            "--hand",
+            project().join("hands/shadow_hand.xml").to_str().unwrap(),
+            "--object",
+            project().join("objects/bottle.obj").to_str().unwrap(),
+            "--targets",
+            targets.to_str().unwrap(),
+            "--out",
+            targets.to_str().unwrap(),
+            "--force",
+        ])
+        .output()
+        .unwrap();
+    assert!(!clash.status.success());
+    assert!(String::from_utf8_lossy(&clash.stderr).contains("is also an input"));
+    // A fit whose pose touches the object with other bodies fails, or warns when allowed: the
+    // bundled pinch with a 2 cm contact tolerance, within which the palm and the other phalanges
+    // count as touching.
+    let touching = project().join("grasps/shadow_pinch_bottle.targets.json");
+    let extra_out = dir.join("touching_grasp.json");
+    let touch = |extra: &[&str]| {
+        let _ = std::fs::remove_file(&extra_out);
+        let mut args = vec![
+            "fit",
+            "--hand",
+            "",
+            "--object",
+            "",
+            "--targets",
+            "",
+            "--out",
+            "",
+            "--tolerance",
+            "0.02",
+        ];
+        let (h, o) = (
+            project().join("hands/shadow_hand.xml"),
+            project().join("objects/bottle.obj"),
+        );
+        args[2] = h.to_str().unwrap();
+        args[4] = o.to_str().unwrap();
+        args[6] = touching.to_str().unwrap();
+        args[8] = extra_out.to_str().unwrap();
+        args.extend(extra);
+        let out = std::process::Command::new(env!("CARGO_BIN_EXE_tendongrasp"))
+            .args(&args)
+            .output()
+            .unwrap();
+        (
+            out.status.success(),
+            String::from_utf8_lossy(&out.stderr).to_string(),
+        )
+    };
+    let (ok, stderr) = touch(&[]);
+    assert!(
+        !ok && stderr.contains("other than the targets' pads"),
+        "{stderr}"
+    );
+    assert!(stderr.contains("rh_palm") && stderr.contains("--allow-extra-contacts"));
+    assert!(!extra_out.exists());
+    let (ok, stderr) = touch(&["--allow-extra-contacts"]);
+    assert!(
+        ok && stderr.contains("warning") && extra_out.exists(),
+        "{stderr}"
+    );
     // Unreachable targets: an error, nothing written.
     let far = dir.join("far.json");
     std::fs::write(
@@ -322,8 +424,36 @@ fn fit_command_writes_the_grasp_and_keeps_existing_files() {
         assert!(!out.status.success());
         String::from_utf8_lossy(&out.stderr).to_string()
     };
+    // Targets off the surface: named, nothing written.
+    let stderr = fit_far();
+    assert!(
+        stderr.contains("targets[0].point") && stderr.contains("from the surface"),
+        "{stderr}"
+    );
+    assert!(!target.exists());
+    // Targets on the surface but 14 cm apart, beyond a pinch: out of reach, nothing written.
+    std::fs::write(
+        &far,
+        r#"{"targets": [{"pad": "ff_distal_pad", "point": [0.0325, 0.002, 0.0], "normal": [-1, 0, 0]},
+                         {"pad": "th_distal_pad", "point": [-0.0325, 0.14, 0.0], "normal": [1, 0, 0]}]}"#,
+    )
+    .unwrap();
     let stderr = fit_far();
     assert!(stderr.contains("out of reach"), "{stderr}");
+    assert!(!target.exists());
+    // A fit stopped by its iteration cap is a failure that says so.
+    let mut capped: serde_json::Value = serde_json::from_str(
+        &std::fs::read_to_string(project().join("grasps/shadow_pinch_bottle.targets.json"))
+            .unwrap(),
+    )
+    .unwrap();
+    capped["max_iterations"] = serde_json::json!(2);
+    std::fs::write(&far, capped.to_string()).unwrap();
+    let stderr = fit_far();
+    assert!(
+        stderr.contains("iteration cap") && stderr.contains("max_iterations = 2"),
+        "{stderr}"
+    );
     assert!(!target.exists());
     // An unknown pad is named.
     std::fs::write(

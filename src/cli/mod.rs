@@ -4,8 +4,10 @@ mod fit;
 mod forces;
 mod hand;
 mod object;
+mod passive;
 mod score;
 mod solve;
+pub mod synth;
 
 use clap::{Parser, Subcommand};
 
@@ -19,6 +21,9 @@ pub struct Cli {
 
 #[derive(Debug, Subcommand)]
 enum Command {
+    /// Synthesise grasps: search for the hand's best grasps of an object for a task, ranked by
+    /// the tendon-aware quality Q.
+    Synth(synth::SynthArgs),
     /// Solve a raw metric problem file: the largest wrench along each task wrench, and Q.
     Solve(solve::SolveArgs),
     /// Score a posed grasp: its contacts and Q over a task.
@@ -39,6 +44,7 @@ enum Command {
 /// Runs the parsed command.
 pub fn run(cli: Cli) -> anyhow::Result<()> {
     match cli.command {
+        Command::Synth(args) => synth::run(args),
         Command::Solve(args) => solve::run(args),
         Command::Object(command) => object::run(command),
         Command::Hand(command) => hand::run(command),

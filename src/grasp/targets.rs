@@ -13,7 +13,8 @@
 //!   "joints": { "rh_THJ4": 1.0 },
 //!   "fixed_base": false,
 //!   "locked": ["rh_FFJ1"],
-//!   "max_iterations": 200
+//!   "max_iterations": 200,
+//!   "metric": { "friction": 0.8, "passive": { "rigid": ["rh_FFJ1"] } }
 //! }
 //! ```
 //!
@@ -23,8 +24,11 @@
 //! point is used. `base_pose` and `joints` are the start (warm start); without a `base_pose`
 //! the hand starts unrotated, moved so that its pads' centroid sits on the targets' centroid.
 //! With `fixed_base` only the fingers move; `locked` joints keep their starting values.
+//! `metric` (optional) is the fitted grasp's metric settings, written into its grasp file; its
+//! `passive.inequalities` are kept by the fit as hard constraints, as the hand's own are.
+//! Every target must lie on the object's surface, within the contact tolerance.
 
-use super::file::{parse_json, GraspFile, Pose, MAX_GRASP_FILE_BYTES};
+use super::file::{parse_json, GraspFile, MetricSettings, Pose, MAX_GRASP_FILE_BYTES};
 use super::scene::Scene;
 use super::GraspError;
 use crate::format::read_limited;
@@ -86,6 +90,9 @@ pub struct TargetsFile {
     /// Largest number of iterations.
     #[serde(default = "default_iterations")]
     pub max_iterations: u64,
+    /// The fitted grasp's metric settings.
+    #[serde(default)]
+    pub metric: Option<MetricSettings>,
 }
 
 impl TargetsFile {
@@ -104,7 +111,7 @@ impl TargetsFile {
     /// The targets in the scene frame, pads looked up in the scene's hand.
     pub fn scene_targets(&self, scene: &Scene) -> Result<Vec<Target>, GraspError> {
         let to_scene = match self.frame {
-            Frame::Object => scene.object_pose,
+            Frame::Object => scene.world.object_pose,
             Frame::World => Isometry3::identity(),
         };
         self.targets
@@ -113,6 +120,7 @@ impl TargetsFile {
             .map(|(k, t)| {
                 let field = |name: &str| format!("targets[{k}].{name}");
                 let pad = scene
+                    .world
                     .hand
                     .pads
                     .iter()
@@ -122,7 +130,7 @@ impl TargetsFile {
                             &field("pad"),
                             format!(
                                 "{} has no pad `{}` (`hand info` lists them)",
-                                scene.hand_path.display(),
+                                scene.world.hand_path.display(),
                                 t.pad
                             ),
                         )
@@ -146,8 +154,9 @@ impl TargetsFile {
                         to_scene.rotation * n
                     }
                     None => {
-                        let local = scene.object_pose.inverse() * point;
-                        -(scene.object_pose.rotation * scene.object.closest_point(&local).normal)
+                        let local = scene.world.object_pose.inverse() * point;
+                        -(scene.world.object_pose.rotation
+                            * scene.world.object.closest_point(&local).normal)
                     }
                 };
                 Ok(Target {
@@ -168,13 +177,13 @@ impl TargetsFile {
     ) -> Result<(Isometry3<f64>, Vec<f64>), GraspError> {
         scene.set_joints(&self.joints)?;
         let mut qpos = scene.state.qpos.clone();
-        for j in &scene.hand.joints {
+        for j in &scene.world.hand.joints {
             if let Some([lo, hi]) = j.range {
                 qpos[j.qpos_address] = qpos[j.qpos_address].clamp(lo, hi);
             }
         }
         scene.state.qpos.copy_from_slice(&qpos);
-        scene.state.forward(&scene.hand);
+        scene.state.forward(&scene.world.hand);
         let base = match &self.base_pose {
             Some(p) => p.isometry("base_pose")?,
             None => {
@@ -182,7 +191,7 @@ impl TargetsFile {
                 let pads: Vector3<f64> = targets
                     .iter()
                     .map(|t| {
-                        let pad = &scene.hand.pads[t.pad];
+                        let pad = &scene.world.hand.pads[t.pad];
                         scene.state.body_pos[pad.body]
                             + scene.state.body_quat[pad.body] * pad.position
                     })
@@ -195,27 +204,60 @@ impl TargetsFile {
         Ok((base, qpos))
     }
 
-    /// The fit's options, locked joints looked up in the scene's hand.
-    pub fn options(&self, scene: &Scene) -> Result<FitOptions, GraspError> {
+    /// The fit's options: locked joints looked up in the scene's hand, and the inequalities of
+    /// the hand and of `settings.passive` as hard constraints.
+    pub fn options(
+        &self,
+        scene: &Scene,
+        settings: &MetricSettings,
+    ) -> Result<FitOptions, GraspError> {
         let locked = self
             .locked
             .iter()
             .enumerate()
             .map(|(k, name)| {
-                scene.hand.joint(name).ok_or_else(|| {
+                scene.world.hand.joint(name).ok_or_else(|| {
                     GraspError::invalid(
                         &format!("locked[{k}]"),
-                        format!("{} has no joint `{name}`", scene.hand_path.display()),
+                        format!("{} has no joint `{name}`", scene.world.hand_path.display()),
                     )
                 })
             })
             .collect::<Result<_, _>>()?;
+        let passive = super::assemble::passive_constraints(scene, settings)?;
         Ok(FitOptions {
             fixed_base: self.fixed_base,
             locked,
+            inequalities: passive.inequalities,
             max_iterations: self.max_iterations,
             ..FitOptions::default()
         })
+    }
+
+    /// Checks that every target lies on the object's surface, within `tolerance` (m): a pad
+    /// fitted to a point off the surface would not touch the object there.
+    pub fn check_on_surface(
+        &self,
+        scene: &Scene,
+        targets: &[Target],
+        tolerance: f64,
+    ) -> Result<(), GraspError> {
+        for (k, t) in targets.iter().enumerate() {
+            let local = scene.world.object_pose.inverse() * Point3::from(t.point);
+            let distance = (scene.world.object.closest_point(&local).point - local).norm();
+            if distance > tolerance {
+                return Err(GraspError::invalid(
+                    &format!("targets[{k}].point"),
+                    format!(
+                        "is {:.3} mm from the surface of {} (the contact tolerance is {:.3} mm): put the target on the surface",
+                        distance * 1e3,
+                        scene.world.object_path.display(),
+                        tolerance * 1e3
+                    ),
+                ));
+            }
+        }
+        Ok(())
     }
 
     /// A grasp file of the fitted scene, its paths relative to `out`'s folder when possible.
@@ -223,22 +265,25 @@ impl TargetsFile {
         &self,
         scene: &Scene,
         out: &Path,
+        settings: &MetricSettings,
         ik_residual: f64,
         penetration: f64,
     ) -> GraspFile {
         GraspFile {
-            hand: relative_path(&scene.hand_path, out),
-            object: relative_path(&scene.object_path, out),
+            hand: relative_path(&scene.world.hand_path, out),
+            object: relative_path(&scene.world.object_path, out),
             object_scale: self.object_scale,
-            object_pose: Pose::from_isometry(&scene.object_pose),
+            object_pose: Pose::from_isometry(&scene.world.object_pose),
             base_pose: Pose::from_isometry(&scene.base_pose),
             joints: scene.joint_values(),
             contacts: None,
-            metric: None,
+            metric: (*settings != MetricSettings::default()).then(|| settings.clone()),
             task: None,
             scores: Some(
                 serde_json::json!({ "ik_residual": ik_residual, "penetration": penetration }),
             ),
+            rank: None,
+            grasp_type: None,
         }
     }
 }

@@ -233,8 +233,7 @@ pub fn load_urdf(path: &Path) -> Result<HandModel, HandError> {
             muscle_force: None,
         });
     }
-    model.joint_inequalities = super::inequalities::from_couplings(&model);
-    model.pads = super::find_pads(&model, path)?;
+    super::finish_model(&mut model, path)?;
     Ok(model)
 }
 
@@ -300,6 +299,8 @@ fn add_geoms(
             pos: Vector3::from(*origin.xyz),
             quat: UnitQuaternion::from_euler_angles(r, p, y),
             collision,
+            contype: collision as u32,
+            conaffinity: collision as u32,
         });
     }
     Ok(())

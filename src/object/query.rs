@@ -1,10 +1,12 @@
 //! Geometric queries on an object, through parry's BVH over its triangles.
 
 use super::error::ObjectError;
+use super::grid::DistanceGrid;
 use super::mesh::TriangleMesh;
 use nalgebra::{Isometry3, Point3, Vector3};
 use parry3d_f64::query::{PointQueryWithLocation, Ray, RayCast};
 use parry3d_f64::shape::{Ball, Capsule, ConvexPolyhedron, Cuboid, Shape, TriMesh, TriMeshFlags};
+use std::sync::Arc;
 
 /// A point on the object's surface with the outward normal of the triangle it lies on (face
 /// normals, not interpolated: contact normals then agree with the faces the hand touches).
@@ -41,41 +43,192 @@ pub enum Collider {
         /// Half extents along x, y, z (m).
         half_extents: Vector3<f64>,
     },
-    /// The convex hull of points.
+    /// The convex hull of points ([`Collider::convex_hull`]).
     ConvexHull {
         /// The points (m).
         points: Vec<Point3<f64>>,
+        /// Their hull, computed once (`None` for degenerate points).
+        hull: Option<Arc<ConvexPolyhedron>>,
+        /// The points its penetration is measured at: the hull's vertices, at most
+        /// [`MAX_HULL_CORE_POINTS`] of them chosen by farthest-point selection.
+        core: Arc<Vec<Point3<f64>>>,
+        /// A sphere that holds the points: the centre of their bounding box and the radius.
+        sphere: (Point3<f64>, f64),
     },
 }
 
+impl PartialEq for Collider {
+    /// The same kind and numbers (a hull is its points').
+    fn eq(&self, other: &Self) -> bool {
+        match (self, other) {
+            (Collider::Sphere { radius: a }, Collider::Sphere { radius: b }) => a == b,
+            (
+                Collider::Capsule {
+                    half_length: a,
+                    radius: r,
+                },
+                Collider::Capsule {
+                    half_length: b,
+                    radius: s,
+                },
+            ) => a == b && r == s,
+            (Collider::Box { half_extents: a }, Collider::Box { half_extents: b }) => a == b,
+            (Collider::ConvexHull { points: a, .. }, Collider::ConvexHull { points: b, .. }) => {
+                a == b
+            }
+            _ => false,
+        }
+    }
+}
+
+/// The most points a hull's penetration is measured at.
+pub const MAX_HULL_CORE_POINTS: usize = 64;
+
+/// Up to `count` of `points` spread over them: farthest-point selection from the point farthest
+/// from their centroid (each next one the farthest from those chosen).
+fn spread_subset(points: &[Point3<f64>], count: usize) -> Vec<Point3<f64>> {
+    if points.len() <= count {
+        return points.to_vec();
+    }
+    let centroid = points.iter().map(|p| p.coords).sum::<Vector3<f64>>() / points.len() as f64;
+    let first = (0..points.len())
+        .max_by(|&a, &b| {
+            (points[a].coords - centroid)
+                .norm()
+                .total_cmp(&(points[b].coords - centroid).norm())
+        })
+        .unwrap_or(0);
+    let mut nearest: Vec<f64> = points.iter().map(|p| (p - points[first]).norm()).collect();
+    let mut chosen = vec![points[first]];
+    while chosen.len() < count {
+        let next = (0..points.len())
+            .max_by(|&a, &b| nearest[a].total_cmp(&nearest[b]))
+            .unwrap_or(0);
+        chosen.push(points[next]);
+        for (d, p) in nearest.iter_mut().zip(points) {
+            *d = d.min((p - points[next]).norm());
+        }
+    }
+    chosen
+}
+
 impl Collider {
-    fn shape(&self) -> Option<Box<dyn Shape>> {
+    /// The convex hull of `points`, computed once here, with the points its penetration is
+    /// measured at.
+    pub fn convex_hull(points: Vec<Point3<f64>>) -> Collider {
+        let hull = ConvexPolyhedron::from_convex_hull(&points).map(Arc::new);
+        let vertices = hull.as_ref().map_or(&points[..], |h| h.points());
+        let core = Arc::new(spread_subset(vertices, MAX_HULL_CORE_POINTS));
+        let (lo, hi) = points.iter().fold(
+            (
+                Vector3::repeat(f64::INFINITY),
+                Vector3::repeat(f64::NEG_INFINITY),
+            ),
+            |(lo, hi), p| (lo.inf(&p.coords), hi.sup(&p.coords)),
+        );
+        let centre = Point3::from(if points.is_empty() {
+            Vector3::zeros()
+        } else {
+            (lo + hi) / 2.0
+        });
+        let radius = points
+            .iter()
+            .map(|p| (p - centre).norm())
+            .fold(0.0, f64::max);
+        Collider::ConvexHull {
+            points,
+            hull,
+            core,
+            sphere: (centre, radius),
+        }
+    }
+
+    /// Calls `f` with the collider as a parry shape (`None` for a degenerate hull).
+    fn with_shape<R>(&self, f: impl FnOnce(&dyn Shape) -> R) -> Option<R> {
         Some(match self {
-            Collider::Sphere { radius } => Box::new(Ball::new(*radius)),
+            Collider::Sphere { radius } => f(&Ball::new(*radius)),
             Collider::Capsule {
                 half_length,
                 radius,
-            } => Box::new(Capsule::new_z(*half_length, *radius)),
-            Collider::Box { half_extents } => Box::new(Cuboid::new(*half_extents)),
-            Collider::ConvexHull { points } => {
-                Box::new(ConvexPolyhedron::from_convex_hull(points)?)
-            }
+            } => f(&Capsule::new_z(*half_length, *radius)),
+            Collider::Box { half_extents } => f(&Cuboid::new(*half_extents)),
+            Collider::ConvexHull { hull, .. } => f(hull.as_deref()?),
         })
     }
 
-    /// The radius of a sphere about the collider's origin that holds it.
-    fn bounding_radius(&self) -> f64 {
-        match self {
-            Collider::Sphere { radius } => *radius,
+    /// A sphere or capsule as a segment swept by a sphere, at `pose`: its end points and
+    /// radius (a sphere's segment is its centre).
+    fn swept_segment(&self, pose: &Isometry3<f64>) -> Option<([Point3<f64>; 2], f64)> {
+        let (half, radius) = match self {
+            Collider::Sphere { radius } => (0.0, *radius),
             Collider::Capsule {
                 half_length,
                 radius,
-            } => half_length + radius,
-            Collider::Box { half_extents } => half_extents.norm(),
-            Collider::ConvexHull { points } => {
-                points.iter().map(|p| p.coords.norm()).fold(0.0, f64::max)
-            }
+            } => (*half_length, *radius),
+            _ => return None,
+        };
+        let axis = pose.rotation * Vector3::z() * half;
+        let c = Point3::from(pose.translation.vector);
+        Some(([c - axis, c + axis], radius))
+    }
+
+    /// A sphere that holds the collider: its centre (collider frame) and radius.
+    fn bounding_sphere(&self) -> (Point3<f64>, f64) {
+        match self {
+            Collider::Sphere { radius } => (Point3::origin(), *radius),
+            Collider::Capsule {
+                half_length,
+                radius,
+            } => (Point3::origin(), half_length + radius),
+            Collider::Box { half_extents } => (Point3::origin(), half_extents.norm()),
+            Collider::ConvexHull { sphere, .. } => *sphere,
         }
+    }
+
+    /// The nearest points of two colliders at their poses (each collider frame → a common
+    /// frame) when they are within `prediction` of each other or overlap, after a
+    /// bounding-sphere test, in the common frame: for two spheres or capsules in closed form
+    /// (the nearest points of their segments, moved out by the radii), else parry's contact.
+    pub fn contact_with(
+        &self,
+        pose: &Isometry3<f64>,
+        other: &Collider,
+        other_pose: &Isometry3<f64>,
+        prediction: f64,
+    ) -> Option<ColliderContact> {
+        let ((a, ra), (b, rb)) = (self.bounding_sphere(), other.bounding_sphere());
+        if (pose * a - other_pose * b).norm() > ra + rb + prediction {
+            return None;
+        }
+        if let (Some(x), Some(y)) = (self.swept_segment(pose), other.swept_segment(other_pose)) {
+            return segments_contact(&x, &y, prediction);
+        }
+        let c = self
+            .with_shape(|a| {
+                other
+                    .with_shape(|b| parry3d_f64::query::contact(pose, a, other_pose, b, prediction))
+            })
+            .flatten()?
+            .ok()
+            .flatten()?;
+        Some(ColliderContact {
+            point: c.point1,
+            other_point: c.point2,
+            normal: c.normal1.into_inner(),
+            distance: c.dist,
+        })
+    }
+
+    /// How deep two colliders at their poses (each collider frame → a common frame) overlap
+    /// (m, 0 when apart): parry's contact depth, after a bounding-sphere test.
+    pub fn overlap(
+        &self,
+        pose: &Isometry3<f64>,
+        other: &Collider,
+        other_pose: &Isometry3<f64>,
+    ) -> f64 {
+        self.contact_with(pose, other, other_pose, 0.0)
+            .map_or(0.0, |c| (-c.distance).max(0.0))
     }
 
     /// Points of the collider's core and the radius around them (see
@@ -109,9 +262,85 @@ impl Collider {
                 }
                 (points, 0.0)
             }
-            Collider::ConvexHull { points } => (points.clone(), 0.0),
+            Collider::ConvexHull { core, .. } => (core.to_vec(), 0.0),
         }
     }
+}
+
+/// The nearest points of two segments `p0 + s (p1 − p0)`, `q0 + t (q1 − q0)`, `s, t ∈ [0, 1]`
+/// (Ericson, Real-Time Collision Detection, §5.1.9: the unconstrained minimum of
+/// `‖p(s) − q(t)‖²`, clamped to the square, then the other parameter re-solved and clamped).
+fn closest_on_segments(p: &[Point3<f64>; 2], q: &[Point3<f64>; 2]) -> (Point3<f64>, Point3<f64>) {
+    let (d1, d2) = (p[1] - p[0], q[1] - q[0]);
+    let r = p[0] - q[0];
+    let (a, e, f) = (d1.norm_squared(), d2.norm_squared(), d2.dot(&r));
+    let tiny = 1e-18;
+    let (s, t) = if a <= tiny && e <= tiny {
+        (0.0, 0.0)
+    } else if a <= tiny {
+        (0.0, (f / e).clamp(0.0, 1.0))
+    } else {
+        let c = d1.dot(&r);
+        if e <= tiny {
+            ((-c / a).clamp(0.0, 1.0), 0.0)
+        } else {
+            let b = d1.dot(&d2);
+            let denom = a * e - b * b;
+            let s = if denom > tiny {
+                ((b * f - c * e) / denom).clamp(0.0, 1.0)
+            } else {
+                0.0
+            };
+            let t = (b * s + f) / e;
+            if t < 0.0 {
+                ((-c / a).clamp(0.0, 1.0), 0.0)
+            } else if t > 1.0 {
+                (((b - c) / a).clamp(0.0, 1.0), 1.0)
+            } else {
+                (s, t)
+            }
+        }
+    };
+    (p[0] + d1 * s, q[0] + d2 * t)
+}
+
+/// The contact of two swept segments (spheres and capsules) within `prediction`.
+fn segments_contact(
+    (p, rp): &([Point3<f64>; 2], f64),
+    (q, rq): &([Point3<f64>; 2], f64),
+    prediction: f64,
+) -> Option<ColliderContact> {
+    let (a, b) = closest_on_segments(p, q);
+    let gap = b - a;
+    let d = gap.norm();
+    let distance = d - rp - rq;
+    if distance > prediction {
+        return None;
+    }
+    // Coincident core points: any direction normal to the first segment separates them.
+    let normal = gap.try_normalize(1e-15).unwrap_or_else(|| {
+        let axis = p[1] - p[0];
+        crate::metric::default_tangent(&axis.try_normalize(1e-15).unwrap_or_else(Vector3::z))
+    });
+    Some(ColliderContact {
+        point: a + normal * *rp,
+        other_point: b - normal * *rq,
+        normal,
+        distance,
+    })
+}
+
+/// The nearest points of two colliders ([`Collider::contact_with`]).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct ColliderContact {
+    /// The point on the first collider.
+    pub point: Point3<f64>,
+    /// The point on the second.
+    pub other_point: Point3<f64>,
+    /// The unit normal from the first to the second.
+    pub normal: Vector3<f64>,
+    /// Their signed distance (negative when they overlap).
+    pub distance: f64,
 }
 
 /// An object ready for queries: its repaired mesh in parry's BVH.
@@ -121,6 +350,8 @@ pub struct ObjectShape {
     watertight: bool,
     /// The mesh's bounding box.
     bounds: [Point3<f64>; 2],
+    /// Distance bounds, for watertight meshes.
+    grid: Option<DistanceGrid>,
 }
 
 impl ObjectShape {
@@ -134,17 +365,27 @@ impl ObjectShape {
         };
         let trimesh = TriMesh::with_flags(mesh.vertices.clone(), mesh.triangles.clone(), flags)
             .map_err(|_| ObjectError::NotWatertight("a BVH"))?;
-        Ok(ObjectShape {
+        let mut shape = ObjectShape {
             bounds: mesh.bounds(),
+            grid: None,
             mesh,
             trimesh,
             watertight,
-        })
+        };
+        if watertight {
+            shape.grid = DistanceGrid::new(&shape.mesh);
+        }
+        Ok(shape)
     }
 
     /// The mesh.
     pub fn mesh(&self) -> &TriangleMesh {
         &self.mesh
+    }
+
+    /// The distance grid that bounds signed distances (watertight meshes only).
+    pub fn distance_grid(&self) -> Option<&DistanceGrid> {
+        self.grid.as_ref()
     }
 
     /// Whether inside tests and signed distances are available.
@@ -157,19 +398,27 @@ impl ObjectShape {
         self.project(p).0
     }
 
-    /// The closest surface point and whether `p` is inside (meaningful for watertight meshes,
-    /// whose BVH carries pseudo-normals): one BVH descent for both.
-    fn project(&self, p: &Point3<f64>) -> (SurfacePoint, bool) {
+    /// The closest surface point and the signed distance of `p`, negative inside (meaningful
+    /// for watertight meshes, whose BVH carries pseudo-normals): one BVH descent for both.
+    fn project(&self, p: &Point3<f64>) -> (SurfacePoint, f64) {
         let (projection, (triangle, _)) =
             self.trimesh.project_local_point_and_get_location(p, false);
         let triangle = triangle as usize;
+        let distance = (projection.point - p).norm();
         let point = SurfacePoint {
             point: projection.point,
             normal: self.mesh.face_normal(triangle),
             triangle,
-            distance: (projection.point - p).norm(),
+            distance,
         };
-        (point, projection.is_inside)
+        (
+            point,
+            if projection.is_inside {
+                -distance
+            } else {
+                distance
+            },
+        )
     }
 
     /// Whether `p` is inside the solid (watertight meshes only).
@@ -182,12 +431,7 @@ impl ObjectShape {
         if !self.watertight {
             return Err(ObjectError::NotWatertight("an inside test"));
         }
-        let (surface, inside) = self.project(p);
-        Ok(if inside {
-            -surface.distance
-        } else {
-            surface.distance
-        })
+        Ok(self.project(p).1)
     }
 
     /// The first surface point hit by the ray `origin + t·direction`, `0 ≤ t ≤ max_distance`
@@ -228,16 +472,18 @@ impl ObjectShape {
         if self.box_clearance(collider, pose) > prediction {
             return None;
         }
-        let shape = collider.shape()?;
-        let found = parry3d_f64::query::contact(
-            pose,
-            shape.as_ref(),
-            &Isometry3::identity(),
-            &self.trimesh,
-            prediction,
-        )
-        .ok()
-        .flatten();
+        let found = collider
+            .with_shape(|shape| {
+                parry3d_f64::query::contact(
+                    pose,
+                    shape,
+                    &Isometry3::identity(),
+                    &self.trimesh,
+                    prediction,
+                )
+            })?
+            .ok()
+            .flatten();
         let depth = if self.watertight {
             self.penetration(collider, pose)
         } else {
@@ -261,15 +507,21 @@ impl ObjectShape {
     }
 
     /// A lower bound of the gap between a collider at `pose` and the object: the distance from
-    /// the collider's origin to the object's bounding box, less the collider's bounding radius
-    /// (≤ 0 when they may touch).
+    /// the centre of the collider's bounding sphere to the object's bounding box, less the
+    /// sphere's radius (≤ 0 when they may touch).
     fn box_clearance(&self, collider: &Collider, pose: &Isometry3<f64>) -> f64 {
+        let (centre, radius) = collider.bounding_sphere();
+        self.box_distance(&(pose * centre)) - radius
+    }
+
+    /// The distance from `p` to the object's bounding box (0 inside it).
+    fn box_distance(&self, p: &Point3<f64>) -> f64 {
         let [lo, hi] = self.bounds;
-        let c = pose.translation.vector;
-        let outside = c.zip_zip_map(&lo.coords, &hi.coords, |c, l, h| {
-            (l - c).max(c - h).max(0.0)
-        });
-        outside.norm() - collider.bounding_radius()
+        p.coords
+            .zip_zip_map(&lo.coords, &hi.coords, |c, l, h| {
+                (l - c).max(c - h).max(0.0)
+            })
+            .norm()
     }
 
     /// How deep a collider at `pose` (collider frame → object frame) penetrates the object
@@ -277,25 +529,24 @@ impl ObjectShape {
     ///
     /// On a watertight object the collider is a core with a radius (a sphere: its centre and
     /// radius; a capsule: its segment, sampled at 9 points, and radius; a box: the 26
-    /// corners, edge midpoints and face centres; a convex hull: its points; radius 0),
+    /// corners, edge midpoints and face centres; a convex hull: up to 64 of its vertices, spread over it; radius 0),
     /// and the depth is `max_core (r − signed_distance(x))`: exact for spheres, sampled for the
     /// others. On an open mesh, which has no inside, it is parry's two-sided contact depth with
     /// the triangles.
     pub fn penetration(&self, collider: &Collider, pose: &Isometry3<f64>) -> f64 {
         if !self.watertight {
-            let Some(shape) = collider.shape() else {
-                return 0.0;
-            };
-            return parry3d_f64::query::contact(
-                pose,
-                shape.as_ref(),
-                &Isometry3::identity(),
-                &self.trimesh,
-                0.0,
-            )
-            .ok()
-            .flatten()
-            .map_or(0.0, |c| (-c.dist).max(0.0));
+            return collider
+                .with_shape(|shape| {
+                    parry3d_f64::query::contact(
+                        pose,
+                        shape,
+                        &Isometry3::identity(),
+                        &self.trimesh,
+                        0.0,
+                    )
+                })
+                .and_then(|c| c.ok().flatten())
+                .map_or(0.0, |c| (-c.dist).max(0.0));
         }
         self.deepest_point(collider, pose)
             .map_or(0.0, |d| d.depth.max(0.0))
@@ -303,24 +554,26 @@ impl ObjectShape {
 
     /// The collider's deepest point relative to a watertight object's surface (`None` on an
     /// open mesh): over the collider's core points `x` (see [`ObjectShape::penetration`]),
-    /// the one with the largest `r − signed_distance(x)`. Its depth is negative when the
-    /// collider is clear of the object (the clearance; for a collider far from the object's
-    /// bounding box, a lower bound of it, with the collider's origin as the point and no
-    /// normal). The depth's gradient with respect to
-    /// the core point is `−n`, `n` the outward normal of the nearest face.
+    /// the one with the largest depth `r − φ(x)`, `φ` the signed distance. The depth's gradient
+    /// with respect to the core point is `−n`, `n` the outward normal of the nearest face.
+    ///
+    /// A depth ≥ 0 is exact, with its point and normal. A negative depth means the collider
+    /// is clear, by at least `−depth`: an upper bound of the largest `r − φ(x)`, from the
+    /// bounds of its core points or, when the centre of its bounding sphere (radius `ρ`) is
+    /// farther than `ρ` from the object, `ρ` less that distance (with the sphere's centre as
+    /// the point); it may come with a zero normal.
+    ///
+    /// The core points are taken in decreasing order of the upper bound `r − φ_lower(x)` of
+    /// their depth ([`ObjectShape::distance_bounds`]; the distance to the bounding box outside the
+    /// grid), and only those whose bound can still beat the deepest found, and reach 0, are
+    /// queried exactly on the BVH.
     pub fn deepest_point(&self, collider: &Collider, pose: &Isometry3<f64>) -> Option<Deepest> {
         if !self.watertight {
             return None;
         }
-        // Far from the object's bounding box: clear, without querying the mesh.
-        let [lo, hi] = self.bounds;
-        let centre = Point3::from(pose.translation.vector);
-        let outside = centre
-            .coords
-            .zip_zip_map(&lo.coords, &hi.coords, |c, l, h| {
-                (l - c).max(c - h).max(0.0)
-            });
-        let clearance = outside.norm() - collider.bounding_radius();
+        let (sphere_centre, reach) = collider.bounding_sphere();
+        let centre = pose * sphere_centre;
+        let clearance = self.lower_distance(&centre) - reach;
         if clearance > 0.0 {
             return Some(Deepest {
                 core_point: centre,
@@ -329,22 +582,54 @@ impl ObjectShape {
             });
         }
         let (core, radius) = collider.core();
-        core.iter()
+        let mut bounded: Vec<(f64, Point3<f64>)> = core
+            .iter()
             .map(|x| {
                 let x = pose * x;
-                let (surface, inside) = self.project(&x);
-                let sd = if inside {
-                    -surface.distance
-                } else {
-                    surface.distance
-                };
-                Deepest {
-                    core_point: x,
-                    depth: radius - sd,
-                    normal: surface.normal,
-                }
+                (radius - self.lower_distance(&x), x)
             })
-            .max_by(|a, b| a.depth.total_cmp(&b.depth))
+            .collect();
+        bounded.sort_by(|a, b| b.0.total_cmp(&a.0));
+        let mut best: Option<Deepest> = None;
+        for &(most, x) in &bounded {
+            let deepest = best.map_or(f64::NEG_INFINITY, |b| b.depth);
+            if most <= deepest {
+                return best;
+            }
+            if most < 0.0 {
+                // Clear: no remaining point can reach the surface.
+                return Some(Deepest {
+                    core_point: x,
+                    depth: most,
+                    normal: Vector3::zeros(),
+                });
+            }
+            let (surface, signed) = self.project(&x);
+            let depth = radius - signed;
+            if depth > deepest {
+                best = Some(Deepest {
+                    core_point: x,
+                    depth,
+                    normal: surface.normal,
+                });
+            }
+        }
+        best
+    }
+
+    /// Bounds `[lower, upper]` of the signed distance at `p` from the [`DistanceGrid`] (m;
+    /// `None` on an open mesh and outside the grid).
+    pub fn distance_bounds(&self, p: &Point3<f64>) -> Option<[f64; 2]> {
+        self.grid.as_ref()?.bounds(p, |v| self.project(v).1)
+    }
+
+    /// A lower bound of the signed distance at `p`: from the distance grid where it covers
+    /// `p`, else the distance to the bounding box (which holds the object).
+    fn lower_distance(&self, p: &Point3<f64>) -> f64 {
+        match self.distance_bounds(p) {
+            Some([lower, _]) => lower,
+            None => self.box_distance(p),
+        }
     }
 }
 
