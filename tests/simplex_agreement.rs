@@ -15,8 +15,9 @@ use tendongrasp::metric::instances::{
     random_abstract_problem, random_hand_problem, random_task, InstanceSize,
 };
 use tendongrasp::metric::{
-    constraint_violation, evaluate_quality, ClarabelSolver, Contact, DirectionSolver,
+    constraint_violation, evaluate_quality, Backend, ClarabelSolver, Contact, DirectionSolver,
     DirectionStatus, FrictionModel, Problem, PyramidForm, SimplexSolver, Transmission,
+    SIMPLEX_MAX_ROWS,
 };
 
 /// The wrench of contact 0 pushing along its normal, and its opposite: directions along which a
@@ -37,6 +38,9 @@ struct Agreement {
     /// Directions where clarabel's α was off by more than the tolerance while the simplex's
     /// optimum is feasible and certified by a duality gap below 1e-9 (clarabel's inaccuracy).
     adjudicated: usize,
+    /// The largest difference of α between the back ends over the other optimal directions,
+    /// relative to the larger of |α| and the grasp's force scale.
+    max_relative: f64,
 }
 
 /// Compares the back ends over `directions` random task wrenches and contact 0's push, the
@@ -83,20 +87,24 @@ fn compare(problem: &Problem, seed: u64, directions: usize) -> Result<Agreement,
         .iter()
         .filter_map(|p| p.2)
         .fold(1.0, |m: f64, a| m.max(a.abs()));
-    let mut adjudicated = 0;
+    let (mut adjudicated, mut max_relative) = (0, 0.0f64);
     for (s, a, b, certified) in pairs {
         if let (Some(x), Some(y)) = (a, b) {
-            if (x - y).abs() > 1e-7 * force_scale.max(x.abs()) {
+            let relative = (x - y).abs() / force_scale.max(x.abs());
+            if relative > 1e-7 {
                 if !certified {
                     return Err(format!("alpha {x} (clarabel) vs {y} (simplex) along {s:?}"));
                 }
                 adjudicated += 1;
+            } else {
+                max_relative = max_relative.max(relative);
             }
         }
     }
     Ok(Agreement {
         directions: task.len(),
         adjudicated,
+        max_relative,
     })
 }
 
@@ -115,6 +123,7 @@ fn agreement_run(instances: u64, directions: usize) -> Agreement {
                 .unwrap_or_else(|e| panic!("{size:?} seed {seed} variant {kind}: {e}"));
             total.directions += a.directions;
             total.adjudicated += a.adjudicated;
+            total.max_relative = total.max_relative.max(a.max_relative);
         }
     }
     println!("{total:?}");
@@ -280,4 +289,35 @@ fn a_neighbouring_candidate_warm_starts_each_task_wrench_from_its_previous_basis
         4 * warm_pivots < cold_pivots,
         "{warm_pivots} vs {cold_pivots}"
     );
+}
+
+#[test]
+fn auto_takes_the_simplex_up_to_the_row_threshold() {
+    // The row count without building the LP is the LP's.
+    for size in InstanceSize::BENCHMARKS {
+        for kind in 0..VARIANTS {
+            let p = variant(
+                &random_hand_problem(size, FrictionModel::default(), 5),
+                kind,
+            );
+            let rows = SimplexSolver::new(&p).unwrap().lp_shape().0;
+            assert_eq!(SimplexSolver::lp_rows(&p), rows, "{size:?} variant {kind}");
+        }
+    }
+    let hand = |joints: usize| {
+        let size = InstanceSize {
+            contacts: 8,
+            joints,
+            tendons: 2 * joints,
+        };
+        random_hand_problem(size, FrictionModel::default(), 5)
+    };
+    let at = hand(SIMPLEX_MAX_ROWS - 6);
+    let above = hand(SIMPLEX_MAX_ROWS - 5);
+    assert_eq!(SimplexSolver::lp_rows(&at), SIMPLEX_MAX_ROWS);
+    assert_eq!(Backend::Auto.resolve(&at), Backend::Simplex);
+    assert_eq!(Backend::Auto.resolve(&above), Backend::Clarabel);
+    assert_eq!(Backend::Simplex.resolve(&above), Backend::Simplex);
+    let cone = at.with_friction_model(FrictionModel::Cone).unwrap();
+    assert_eq!(Backend::Auto.resolve(&cone), Backend::Clarabel);
 }
