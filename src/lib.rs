@@ -28,6 +28,7 @@ pub mod grasp;
 pub mod hand;
 pub mod ik;
 pub mod metric;
+pub mod numbers;
 pub mod object;
 pub mod report;
 pub mod task;

@@ -430,7 +430,7 @@ fn bad_mesh_files_are_clear_errors() {
     let cases: Vec<(&str, Vec<u8>, &str)> = vec![
         ("nan.obj", b"v 0 0 0\nv 1 0 0\nv nan 1 0\nf 1 2 3\n".to_vec(), "line 3"),
         ("index.obj", b"v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 7\n".to_vec(), "line 4"),
-        ("empty.obj", b"# nothing\n".to_vec(), "no (non-degenerate) triangles"),
+        ("empty.obj", b"# nothing\n".to_vec(), "no triangles left"),
         ("words.stl", b"hello world".to_vec(), "header"),
         ("short.stl", b"solid x\nfacet normal 0 0 1\nouter loop\nvertex 0 0 0\nvertex 1 0 0\nendloop\nendfacet\n".to_vec(), "line 7"),
         ("inf.stl", b"solid x\nfacet normal 0 0 1\nouter loop\nvertex 0 0 inf\n".to_vec(), "line 4"),

@@ -7,24 +7,9 @@ use thiserror::Error;
 /// A file could not be read or is not valid.
 #[derive(Debug, Error)]
 pub enum FormatError {
-    /// The file could not be opened or read.
-    #[error("{path}: cannot read the file: {cause}")]
-    Io {
-        /// The file.
-        path: PathBuf,
-        /// The system's reason.
-        cause: std::io::Error,
-    },
-    /// The file is larger than any valid file of its kind.
-    #[error("{path}: the file is {size} bytes, more than the limit of {limit} bytes for this kind of file")]
-    TooLarge {
-        /// The file.
-        path: PathBuf,
-        /// Its size in bytes (at least this many).
-        size: u64,
-        /// The limit.
-        limit: u64,
-    },
+    /// The file could not be read, is too large or is not text.
+    #[error(transparent)]
+    Read(#[from] super::read::ReadError),
     /// The file is not valid JSON or does not have the expected fields and types.
     #[error("{path}: {field}: {message} (line {line}, column {column})")]
     Syntax {

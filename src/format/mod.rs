@@ -1,10 +1,15 @@
-//! File formats read and written by the tool: the raw metric problem and the metric result.
+//! File formats read and written by the tool: the raw metric problem and the metric result, and
+//! the size-limited reader and content-free messages every input file goes through.
 
 mod error;
 mod problem_file;
+mod read;
+mod redact;
 mod result_json;
 
 pub use error::FormatError;
 pub(crate) use problem_file::{deserialize_json, read_limited, ParseFailure};
 pub use problem_file::{parse_problem, read_problem, ProblemSpec, MAX_PROBLEM_FILE_BYTES};
+pub use read::{read_bytes, read_text, LineIndex, ReadError};
+pub use redact::redact;
 pub use result_json::quality_json;

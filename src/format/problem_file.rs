@@ -21,7 +21,6 @@ use super::error::FormatError;
 use crate::metric::{Actuation, Contact, FrictionModel, MetricError, Problem, Transmission};
 use nalgebra::{DMatrix, DVector, Vector3, Vector6};
 use serde::Deserialize;
-use std::io::Read;
 use std::path::Path;
 
 /// Largest accepted problem file: far beyond any hand (8 contacts × 30 joints is ~10 kB).
@@ -90,23 +89,9 @@ pub fn read_problem(path: &Path) -> Result<ProblemSpec, FormatError> {
     parse_problem(&text).map_err(|e| e.at(path))
 }
 
-/// Reads a text file of at most `limit` bytes.
+/// Reads a JSON file of this crate's formats (problem, grasp, targets) of at most `limit` bytes.
 pub(crate) fn read_limited(path: &Path, limit: u64) -> Result<String, FormatError> {
-    let io = |cause| FormatError::Io {
-        path: path.to_path_buf(),
-        cause,
-    };
-    let file = std::fs::File::open(path).map_err(io)?;
-    let mut text = String::new();
-    file.take(limit + 1).read_to_string(&mut text).map_err(io)?;
-    if text.len() as u64 > limit {
-        return Err(FormatError::TooLarge {
-            path: path.to_path_buf(),
-            size: text.len() as u64,
-            limit,
-        });
-    }
-    Ok(text)
+    Ok(super::read_text(path, limit, "a JSON file")?)
 }
 
 /// A parse failure before the file's name is known.
@@ -174,10 +159,10 @@ pub(crate) fn deserialize_json<T: serde::de::DeserializeOwned>(
         let inner = e.into_inner();
         let message = inner.to_string();
         // serde_json appends " at line L column C"; keep the message itself.
-        let mut message = match message.rfind(" at line ") {
-            Some(i) => message[..i].to_string(),
-            None => message,
-        };
+        let mut message = super::redact(match message.rfind(" at line ") {
+            Some(i) => &message[..i],
+            None => &message,
+        });
         if message == "expected value" {
             message += " (JSON has no NaN or Infinity: write a finite number)";
         }

@@ -6,7 +6,7 @@
 //! This module covers the kinematics (bodies with their frames, hinge, slide, ball and free
 //! joints, sites), the geoms (primitives and meshes, collision or visual) and the actuators on
 //! joints and fixed tendons with their joint-space moment vectors, and the contact pads.
-//! Loaded from MJCF ([`load_mjcf`]) or URDF ([`load_urdf`]). Spatial tendons (sites, sphere and
+//! Loaded from MJCF or URDF ([`load_hand`]). Spatial tendons (sites, sphere and
 //! cylinder wraps, pulleys) take their moment arms at the current pose, as MuJoCo does.
 
 mod actuation;
@@ -18,22 +18,51 @@ mod model;
 mod pads;
 mod urdf;
 pub mod wrap;
+mod xml;
 
 pub use kinematics::HandState;
-pub use mjcf::load_mjcf;
 pub use model::{
     Actuator, ActuatorTarget, Body, FixedTendon, Geom, GeomShape, HandModel, Joint, JointKind,
     PathElement, Site, SpatialTendon,
 };
 pub use pads::{find_pads, Pad, PadSource};
-pub use urdf::load_urdf;
+pub use urdf::MAX_URDF_DEPTH;
+pub use xml::{MAX_ELEMENTS, MAX_INCLUDE_DEPTH, MAX_MJCF_BYTES};
 
-/// Loads a hand from MJCF or, for a `.urdf` file, URDF.
-pub fn load_hand(path: &std::path::Path) -> Result<HandModel, HandError> {
-    match path.extension().and_then(|e| e.to_str()) {
-        Some(e) if e.eq_ignore_ascii_case("urdf") => load_urdf(path),
-        _ => load_mjcf(path),
+use std::path::Path;
+
+/// Loads a hand from MJCF or URDF, told apart by the file's root element (`<mujoco>` or
+/// `<robot>`), as MuJoCo does, whatever the file's extension. The file (and, for MJCF, the
+/// files it includes) may hold at most [`MAX_MJCF_BYTES`] of text.
+pub fn load_hand(path: &Path) -> Result<HandModel, HandError> {
+    let text = crate::format::read_text(path, MAX_MJCF_BYTES, "a hand file (MJCF or URDF)")?;
+    let root = roxmltree::Document::parse(&text)
+        .map(|d| d.root_element().tag_name().name().to_string())
+        .map_err(|e| HandError::Xml {
+            path: path.display().to_string(),
+            message: e.to_string(),
+        })?;
+    match root.as_str() {
+        "mujoco" => mjcf::from_text(path, &text),
+        "robot" => urdf::from_text(path, &text),
+        other => Err(HandError::Xml {
+            path: path.display().to_string(),
+            message: format!(
+                "the root element is <{}>: a hand file is MJCF (root <mujoco>) or URDF (root <robot>)",
+                other.chars().take(32).collect::<String>()
+            ),
+        }),
     }
+}
+
+/// Loads an MJCF hand: the same as [`load_hand`], which also reads a URDF given here.
+pub fn load_mjcf(path: &Path) -> Result<HandModel, HandError> {
+    load_hand(path)
+}
+
+/// Loads a URDF hand: the same as [`load_hand`], which also reads an MJCF given here.
+pub fn load_urdf(path: &Path) -> Result<HandModel, HandError> {
+    load_hand(path)
 }
 
 use thiserror::Error;
@@ -41,6 +70,9 @@ use thiserror::Error;
 /// Why a hand file could not be loaded.
 #[derive(Debug, Error)]
 pub enum HandError {
+    /// A file could not be read, is larger than the limit, or is not text.
+    #[error(transparent)]
+    Read(#[from] crate::format::ReadError),
     /// A file could not be read.
     #[error("{path}: cannot read the file: {cause}")]
     Io {

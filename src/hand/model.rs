@@ -250,6 +250,9 @@ pub struct HandModel {
     /// Joint inequalities `q_a ≤ q_b` as `(a, b)` joint pairs (see
     /// [`crate::hand::inequalities`]).
     pub joint_inequalities: Vec<(usize, usize)>,
+    /// What the loader found questionable but not wrong (a URDF joint without an effort limit,
+    /// which no motor drives), each naming the file and line.
+    pub warnings: Vec<String>,
 }
 
 impl HandModel {
@@ -274,6 +277,7 @@ impl HandModel {
             nv: 0,
             notes: Vec::new(),
             joint_inequalities: Vec::new(),
+            warnings: Vec::new(),
         }
     }
 

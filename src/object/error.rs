@@ -7,29 +7,22 @@ use thiserror::Error;
 /// or element.
 #[derive(Debug, Error)]
 pub enum ObjectError {
-    /// The file could not be opened or read.
-    #[error("{path}: cannot read the file: {cause}")]
+    /// A file could not be written.
+    #[error("{path}: cannot write the file: {cause}")]
     Io {
         /// The file.
         path: PathBuf,
         /// The system's reason.
         cause: std::io::Error,
     },
+    /// The file could not be read, or is larger than the limit.
+    #[error(transparent)]
+    Read(#[from] crate::format::ReadError),
     /// The file's extension names no supported format.
     #[error("{path}: unknown mesh format (use .obj, .stl, .ply or .msh)")]
     UnknownFormat {
         /// The file.
         path: PathBuf,
-    },
-    /// The file is larger than the limit.
-    #[error("{path}: the file is {size} bytes, more than the limit of {limit} bytes")]
-    TooLarge {
-        /// The file.
-        path: PathBuf,
-        /// Its size.
-        size: u64,
-        /// The limit.
-        limit: u64,
     },
     /// The content is malformed; `at` names the line or element.
     #[error("{path}: {at}: {message}")]
@@ -42,7 +35,7 @@ pub enum ObjectError {
         message: String,
     },
     /// The mesh has no triangles (after dropping degenerate ones).
-    #[error("{path}: the mesh has no (non-degenerate) triangles")]
+    #[error("{path}: the mesh has no triangles left once degenerate ones (zero area, repeated vertices) are dropped")]
     Empty {
         /// The file.
         path: PathBuf,
@@ -50,6 +43,9 @@ pub enum ObjectError {
     /// A scale that is not a finite positive number.
     #[error("scale must be a finite number > 0, got {0}")]
     BadScale(f64),
+    /// A mesh that cannot serve a computation (no triangles, no enclosed volume).
+    #[error("{0}")]
+    Unusable(&'static str),
     /// A query that needs a watertight mesh was asked of an open one.
     #[error("{0} needs a watertight mesh, and this one has open or non-manifold edges")]
     NotWatertight(&'static str),

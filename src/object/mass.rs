@@ -82,6 +82,11 @@ fn integrate(
             (a * a.transpose() + b * b.transpose() + c * c.transpose() + sum * sum.transpose())
                 * (v / 20.0);
     }
+    if !(volume.is_finite() && volume > 0.0) {
+        return Err(ObjectError::Unusable(
+            "mass properties need a mesh that encloses a volume (this one encloses none)",
+        ));
+    }
     let centroid = first / volume;
     Ok((
         volume,

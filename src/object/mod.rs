@@ -13,13 +13,14 @@ mod error;
 mod load;
 mod mass;
 mod mesh;
+mod parse;
 mod query;
 mod repair;
 mod sample;
 pub mod shapes;
 
 pub use error::ObjectError;
-pub use load::{load_mesh, LoadedMesh, MAX_MESH_FILE_BYTES};
+pub use load::{load_mesh, load_mesh_scaled, LoadedMesh, MAX_COORDINATE, MAX_MESH_FILE_BYTES};
 pub use mass::MassProperties;
 pub use mesh::TriangleMesh;
 pub use query::{Collider, Deepest, ObjectShape, SurfacePoint};

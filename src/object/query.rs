@@ -48,8 +48,34 @@ pub enum Collider {
     },
 }
 
+/// Query points farther than this from an object's bounding box centre (m) are moved towards
+/// it onto a sphere of this radius before parry sees them: parry squares distances, which
+/// overflow for points beyond ~1e154 m. Objects are at most a few thousand kilometres across
+/// ([`super::MAX_COORDINATE`]), so the nearest face seen from there is the nearest face seen
+/// from the point itself to within that sphere's angular resolution.
+const FAR: f64 = 1e9;
+
 impl Collider {
+    /// Whether every size and point is a finite number (a collider that is not is never
+    /// handed to parry).
+    fn is_finite(&self) -> bool {
+        match self {
+            Collider::Sphere { radius } => radius.is_finite(),
+            Collider::Capsule {
+                half_length,
+                radius,
+            } => half_length.is_finite() && radius.is_finite(),
+            Collider::Box { half_extents } => half_extents.iter().all(|x| x.is_finite()),
+            Collider::ConvexHull { points } => {
+                points.iter().all(|p| p.iter().all(|x| x.is_finite()))
+            }
+        }
+    }
+
     fn shape(&self) -> Option<Box<dyn Shape>> {
+        if !self.is_finite() {
+            return None;
+        }
         Some(match self {
             Collider::Sphere { radius } => Box::new(Ball::new(*radius)),
             Collider::Capsule {
@@ -126,7 +152,22 @@ pub struct ObjectShape {
 impl ObjectShape {
     /// Builds the BVH of a repaired mesh. `watertight` (from the [`super::RepairReport`]) enables
     /// the inside tests, computed with angle-weighted pseudo-normals (Bærentzen & Aanæs 2005).
+    /// A mesh without triangles, or with a coordinate that is not finite, is an error.
     pub fn new(mesh: TriangleMesh, watertight: bool) -> Result<Self, ObjectError> {
+        if mesh.triangles.is_empty() {
+            return Err(ObjectError::Unusable(
+                "an object needs at least one triangle",
+            ));
+        }
+        if mesh
+            .vertices
+            .iter()
+            .any(|v| v.iter().any(|x| !x.is_finite()))
+        {
+            return Err(ObjectError::Unusable(
+                "an object's vertices must be finite numbers",
+            ));
+        }
         let flags = if watertight {
             TriMeshFlags::ORIENTED
         } else {
@@ -160,8 +201,9 @@ impl ObjectShape {
     /// The closest surface point and whether `p` is inside (meaningful for watertight meshes,
     /// whose BVH carries pseudo-normals): one BVH descent for both.
     fn project(&self, p: &Point3<f64>) -> (SurfacePoint, bool) {
-        let (projection, (triangle, _)) =
-            self.trimesh.project_local_point_and_get_location(p, false);
+        let (projection, (triangle, _)) = self
+            .trimesh
+            .project_local_point_and_get_location(&self.within_reach(p), false);
         let triangle = triangle as usize;
         let point = SurfacePoint {
             point: projection.point,
@@ -170,6 +212,23 @@ impl ObjectShape {
             distance: (projection.point - p).norm(),
         };
         (point, projection.is_inside)
+    }
+
+    /// `p`, or for a point farther than [`FAR`] from the bounding box's centre the point at that
+    /// distance in its direction (the centre's +x side for a point that is not a number).
+    fn within_reach(&self, p: &Point3<f64>) -> Point3<f64> {
+        let [lo, hi] = self.bounds;
+        let centre = nalgebra::center(&lo, &hi);
+        let d = p - centre;
+        if d.norm() <= FAR {
+            return *p;
+        }
+        // Divide by the largest entry first: the norm of a point at 1e200 overflows.
+        let direction = (d / d.amax())
+            .try_normalize(0.0)
+            .filter(|u| u.iter().all(|x| x.is_finite()))
+            .unwrap_or_else(Vector3::x);
+        centre + direction * FAR
     }
 
     /// Whether `p` is inside the solid (watertight meshes only).
@@ -198,6 +257,14 @@ impl ObjectShape {
         direction: &Vector3<f64>,
         max_distance: f64,
     ) -> Option<SurfacePoint> {
+        // Rays from beyond reach, or that are not numbers, are not handed to parry.
+        let [lo, hi] = self.bounds;
+        let reachable = (origin - nalgebra::center(&lo, &hi)).norm() <= FAR
+            && direction.norm().is_finite()
+            && max_distance.is_finite();
+        if !reachable {
+            return None;
+        }
         let ray = Ray::new(*origin, *direction);
         let hit = self
             .trimesh
@@ -225,7 +292,8 @@ impl ObjectShape {
         pose: &Isometry3<f64>,
         prediction: f64,
     ) -> Option<SurfacePoint> {
-        if self.box_clearance(collider, pose) > prediction {
+        let clearance = self.box_clearance(collider, pose);
+        if clearance > prediction || prediction.is_nan() {
             return None;
         }
         let shape = collider.shape()?;
@@ -263,7 +331,14 @@ impl ObjectShape {
     /// A lower bound of the gap between a collider at `pose` and the object: the distance from
     /// the collider's origin to the object's bounding box, less the collider's bounding radius
     /// (≤ 0 when they may touch).
+    /// A pose or collider that is not a number is infinitely far.
     fn box_clearance(&self, collider: &Collider, pose: &Isometry3<f64>) -> f64 {
+        let finite = pose.translation.vector.iter().all(|x| x.is_finite())
+            && pose.rotation.coords.iter().all(|x| x.is_finite())
+            && collider.is_finite();
+        if !finite {
+            return f64::INFINITY;
+        }
         let [lo, hi] = self.bounds;
         let c = pose.translation.vector;
         let outside = c.zip_zip_map(&lo.coords, &hi.coords, |c, l, h| {
@@ -282,6 +357,9 @@ impl ObjectShape {
     /// others. On an open mesh, which has no inside, it is parry's two-sided contact depth with
     /// the triangles.
     pub fn penetration(&self, collider: &Collider, pose: &Isometry3<f64>) -> f64 {
+        if self.box_clearance(collider, pose) > 0.0 {
+            return 0.0;
+        }
         if !self.watertight {
             let Some(shape) = collider.shape() else {
                 return 0.0;
@@ -313,14 +391,8 @@ impl ObjectShape {
             return None;
         }
         // Far from the object's bounding box: clear, without querying the mesh.
-        let [lo, hi] = self.bounds;
         let centre = Point3::from(pose.translation.vector);
-        let outside = centre
-            .coords
-            .zip_zip_map(&lo.coords, &hi.coords, |c, l, h| {
-                (l - c).max(c - h).max(0.0)
-            });
-        let clearance = outside.norm() - collider.bounding_radius();
+        let clearance = self.box_clearance(collider, pose);
         if clearance > 0.0 {
             return Some(Deepest {
                 core_point: centre,

@@ -33,9 +33,43 @@ pub struct RepairReport {
 
 impl RepairReport {
     /// Closed, manifold and consistently oriented: signed distance and inside tests apply.
+    /// A mesh without triangles is not watertight: it encloses nothing.
     pub fn watertight(&self) -> bool {
-        self.open_edges == 0 && self.non_manifold_edges == 0 && self.non_orientable_components == 0
+        self.components > 0
+            && self.open_edges == 0
+            && self.non_manifold_edges == 0
+            && self.non_orientable_components == 0
     }
+}
+
+/// The weld grid's cell (1e-9 × the bounding-box diagonal) and the smallest doubled area a
+/// kept triangle has (2e-14 × diagonal²), shared by [`repair`] and [`keeps_a_triangle`].
+fn tolerances(mesh: &TriangleMesh) -> (f64, f64) {
+    let diagonal = mesh.diagonal();
+    (
+        (1e-9 * diagonal).max(f64::MIN_POSITIVE),
+        2e-14 * diagonal.powi(2),
+    )
+}
+
+/// Whether [`repair`] leaves at least one triangle: some triangle has an area above the
+/// threshold and corners that welding keeps apart. Cheap for any usable mesh (the first such
+/// triangle answers); only a mesh where no triangle is clearly kept is repaired to decide.
+pub fn keeps_a_triangle(mesh: &TriangleMesh) -> bool {
+    let (cell, min_doubled_area) = tolerances(mesh);
+    // Welding merges points of one grid cell only, so points farther apart than a cell's
+    // diagonal are never merged; it moves each point by less than that diagonal, which changes
+    // a doubled area by less than `4 · apart · diagonal`.
+    let apart = 2.0 * cell * 3f64.sqrt();
+    let min_kept = min_doubled_area + 4.0 * apart * mesh.diagonal();
+    let clearly_kept = (0..mesh.triangles.len()).any(|t| {
+        let [a, b, c] = mesh.corners(t);
+        (b - a).norm() > apart
+            && (c - b).norm() > apart
+            && (a - c).norm() > apart
+            && mesh.doubled_area_normal(t).norm() > min_kept
+    });
+    clearly_kept || !repair(mesh).0.triangles.is_empty()
 }
 
 /// Repairs a mesh:
@@ -53,7 +87,7 @@ impl RepairReport {
 /// 5. counts open (one triangle) and non-manifold (more than two) edges.
 pub fn repair(mesh: &TriangleMesh) -> (TriangleMesh, RepairReport) {
     let mut report = RepairReport::default();
-    let cell = (1e-9 * mesh.diagonal()).max(f64::MIN_POSITIVE);
+    let (cell, min_doubled_area) = tolerances(mesh);
     let key = |p: &Point3<f64>| {
         [
             (p.x / cell).round() as i64,
@@ -71,7 +105,6 @@ pub fn repair(mesh: &TriangleMesh) -> (TriangleMesh, RepairReport) {
         .collect();
     report.merged_vertices = mesh.vertices.len() - first.len();
     // 2. Degenerate and duplicate triangles.
-    let min_doubled_area = 2e-14 * mesh.diagonal().powi(2);
     let mut seen = HashMap::with_capacity(mesh.triangles.len());
     let mut triangles = Vec::with_capacity(mesh.triangles.len());
     for t in &mesh.triangles {
