@@ -1,12 +1,13 @@
 //! `tendongrasp hand fk`.
 
+use super::reach::Reach;
 use anyhow::Context;
 use clap::{Args, Subcommand};
 use nalgebra::UnitQuaternion;
 use serde_json::{json, Value};
-use std::collections::BTreeMap;
+use std::collections::{BTreeMap, HashMap};
 use std::path::PathBuf;
-use tendongrasp::hand::{load_hand, ActuatorTarget, HandModel, HandState, JointKind, PadSource};
+use tendongrasp::hand::{load_hand, ActuatorTarget, HandState, JointKind, PadSource};
 
 #[derive(Debug, Subcommand)]
 pub enum HandCommand {
@@ -139,64 +140,6 @@ fn kind(k: JointKind) -> &'static str {
     }
 }
 
-/// Each joint's torque range from the actuators at the reference pose:
-/// `Σ_a moment_a · [lo_a, hi_a]` (interval sums), over the actuators with force limits
-/// ([`tendongrasp::hand::Actuator::force_limits`]).
-fn torque_ranges(model: &HandModel, moments: &[Vec<f64>]) -> Vec<[f64; 2]> {
-    let mut ranges = vec![[0.0, 0.0]; model.nv];
-    for (actuator, moment) in model.actuators.iter().zip(moments) {
-        let Some([lo, hi]) = actuator.force_limits() else {
-            continue;
-        };
-        for (dof, m) in moment.iter().enumerate() {
-            let (x, y) = (m * lo, m * hi);
-            ranges[dof][0] += x.min(y);
-            ranges[dof][1] += x.max(y);
-        }
-    }
-    ranges
-}
-
-/// Each joint's digit: the child of the nearest branching ancestor of its body (a body with
-/// several child bodies), by name; `(base chain)` above the first branch.
-fn joint_digits(model: &HandModel) -> Vec<String> {
-    let mut children = vec![0usize; model.bodies.len()];
-    for body in &model.bodies {
-        if let Some(p) = body.parent {
-            children[p] += 1;
-        }
-    }
-    let digit_of = |body: usize| {
-        let mut b = body;
-        while let Some(p) = model.bodies[b].parent {
-            if children[p] > 1 {
-                return model.bodies[b].name.clone();
-            }
-            b = p;
-        }
-        None
-    };
-    model
-        .joints
-        .iter()
-        .map(|j| digit_of(j.body).unwrap_or_else(|| "(base chain)".into()))
-        .collect()
-}
-
-/// The digits an actuator acts on (the joints its moment vector reaches), by name.
-fn actuator_digits(model: &HandModel, joint_digits: &[String], moment: &[f64]) -> Vec<String> {
-    let mut digits: Vec<String> = Vec::new();
-    for (j, digit) in model.joints.iter().zip(joint_digits) {
-        let acts = moment[j.dof_address..j.dof_address + j.kind.nv()]
-            .iter()
-            .any(|m| *m != 0.0);
-        if acts && !digits.contains(digit) {
-            digits.push(digit.clone());
-        }
-    }
-    digits
-}
-
 fn digits_text(v: &Value) -> String {
     let names: Vec<&str> = v
         .as_array()
@@ -208,25 +151,20 @@ fn digits_text(v: &Value) -> String {
 fn info(args: InfoArgs) -> anyhow::Result<()> {
     let model = load_hand(&args.file)?;
     let state = HandState::new(&model);
-    let moments: Vec<Vec<f64>> = (0..model.actuators.len())
-        .map(|a| {
-            let mut m = vec![0.0; model.nv];
-            state.actuator_moment(&model, a, &mut m);
-            m
-        })
-        .collect();
-    let joint_digit = joint_digits(&model);
-    let digits: Vec<Vec<String>> = moments
-        .iter()
-        .map(|m| actuator_digits(&model, &joint_digit, m))
-        .collect();
+    let Reach {
+        digits,
+        torque_ranges,
+    } = Reach::new(&model, &state);
+    // Actuators per digit combination, in order of first appearance.
     let mut per_digit: Vec<(String, usize)> = Vec::new();
+    let mut slot: HashMap<String, usize> = HashMap::new();
     for d in &digits {
         let key = d.join("+");
-        match per_digit.iter_mut().find(|(k, _)| *k == key) {
-            Some((_, n)) => *n += 1,
-            None => per_digit.push((key, 1)),
-        }
+        let k = *slot.entry(key.clone()).or_insert_with(|| {
+            per_digit.push((key, 0));
+            per_digit.len() - 1
+        });
+        per_digit[k].1 += 1;
     }
     let name = |n: &Option<String>| n.clone().unwrap_or_else(|| "(unnamed)".into());
     let joints: Vec<Value> = model
@@ -247,7 +185,7 @@ fn info(args: InfoArgs) -> anyhow::Result<()> {
             json!({ "name": name(&a.name), "target": target, "gear": a.gear, "force_range": a.force_range, "force_limits": a.force_limits(), "digits": digits[i] })
         })
         .collect();
-    let mut warnings = Vec::new();
+    let mut warnings = model.warnings.clone();
     let unlimited: Vec<String> = model
         .actuators
         .iter()
@@ -264,7 +202,7 @@ fn info(args: InfoArgs) -> anyhow::Result<()> {
     let torque: Vec<Value> = model
         .joints
         .iter()
-        .zip(torque_ranges(&model, &moments))
+        .zip(torque_ranges)
         .filter(|(j, _)| j.kind.nv() == 1)
         .map(|(j, r)| json!({ "joint": name(&j.name), "torque_range": r }))
         .collect();

@@ -4,6 +4,7 @@ mod fit;
 mod forces;
 mod hand;
 mod object;
+mod reach;
 mod score;
 mod solve;
 

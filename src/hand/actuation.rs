@@ -5,6 +5,24 @@ use super::model::{ActuatorTarget, GeomShape, HandModel, PathElement};
 use super::wrap::{wrap, WrapKind};
 use nalgebra::Vector3;
 
+/// The entries `(dof, moment)` of actuator `a`'s moment vector when it does not depend on the
+/// pose: a joint's gear on its degree of freedom, a fixed tendon's `gear · coef` on each of its
+/// joints (a joint named twice gives two entries, to be summed). `None` for a spatial tendon.
+pub fn constant_moment(model: &HandModel, a: usize) -> Option<Vec<(usize, f64)>> {
+    let actuator = &model.actuators[a];
+    match actuator.target {
+        ActuatorTarget::Joint(j) => Some(vec![(model.joints[j].dof_address, actuator.gear)]),
+        ActuatorTarget::FixedTendon(t) => Some(
+            model.tendons[t]
+                .coefficients
+                .iter()
+                .map(|&(j, coef)| (model.joints[j].dof_address, actuator.gear * coef))
+                .collect(),
+        ),
+        ActuatorTarget::SpatialTendon(_) => None,
+    }
+}
+
 impl HandState {
     /// Actuator `a`'s joint-space moment vector at the current pose (after
     /// [`HandState::forward`]), written into `moment` (length nv): the joint torques per unit
@@ -16,14 +34,12 @@ impl HandState {
     pub fn actuator_moment(&self, model: &HandModel, a: usize, moment: &mut [f64]) {
         let actuator = &model.actuators[a];
         moment.fill(0.0);
-        match actuator.target {
-            ActuatorTarget::Joint(j) => moment[model.joints[j].dof_address] = actuator.gear,
-            ActuatorTarget::FixedTendon(t) => {
-                for &(j, coef) in &model.tendons[t].coefficients {
-                    moment[model.joints[j].dof_address] += actuator.gear * coef;
-                }
-            }
-            ActuatorTarget::SpatialTendon(t) => {
+        match constant_moment(model, a) {
+            Some(entries) => entries.iter().for_each(|&(dof, m)| moment[dof] += m),
+            None => {
+                let ActuatorTarget::SpatialTendon(t) = actuator.target else {
+                    unreachable!("joint and fixed-tendon moments are constant");
+                };
                 self.spatial_tendon_jacobian(model, t, moment);
                 moment.iter_mut().for_each(|m| *m *= actuator.gear);
             }

@@ -20,6 +20,7 @@ mod urdf;
 pub mod wrap;
 mod xml;
 
+pub use actuation::constant_moment;
 pub use kinematics::HandState;
 pub use model::{
     Actuator, ActuatorTarget, Body, FixedTendon, Geom, GeomShape, HandModel, Joint, JointKind,

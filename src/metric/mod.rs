@@ -35,7 +35,10 @@ pub use contact::{default_tangent, Contact, ContactFrame};
 pub use error::MetricError;
 pub use friction::{pyramid_edges, pyramid_facet_normals, FrictionModel, MAX_PYRAMID_SIDES};
 pub use parametrisation::PyramidForm;
-pub use problem::{check_task_wrench, Actuation, Problem, Transmission, UNIT_NORMAL_TOLERANCE};
+pub use problem::{
+    check_task_wrench, check_wrench, Actuation, Problem, Transmission, MAX_FRICTION,
+    UNIT_NORMAL_TOLERANCE,
+};
 pub use quality::{evaluate_quality, DirectionOutcome, Quality};
 pub use residual::constraint_violation;
 pub use simplex::{SimplexSolver, SimplexStats};

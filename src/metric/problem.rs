@@ -3,6 +3,7 @@
 use super::contact::Contact;
 use super::error::MetricError;
 use super::friction::{FrictionModel, MAX_PYRAMID_SIDES};
+use crate::numbers::{self, Quantity};
 use nalgebra::{DMatrix, DVector, Matrix3, Vector3, Vector6};
 
 /// Tolerance on the length of a contact normal: `| ‖n‖ − 1 | ≤ 1e-6`.
@@ -62,12 +63,28 @@ pub struct Problem {
     transmission: Option<Transmission>,
 }
 
-fn check_finite3(field: &str, v: &Vector3<f64>) -> Result<(), MetricError> {
-    if v.iter().all(|x| x.is_finite()) {
-        Ok(())
-    } else {
-        Err(MetricError::invalid(field, "must be 3 finite numbers"))
+/// Largest friction coefficient μ (and the bound of every friction pyramid's edges): far above
+/// any material pair (rubber on glass is about 1–2), low enough for the solvers' tolerances.
+pub const MAX_FRICTION: f64 = 1e3;
+
+/// Every entry of `values` passes [`numbers::check`] as `quantity`; else an error naming
+/// `field` (and the entry, for several).
+fn check_numbers(field: &str, values: &[f64], quantity: Quantity) -> Result<(), MetricError> {
+    for (k, &x) in values.iter().enumerate() {
+        numbers::check(x, quantity).map_err(|reason| {
+            let field = if values.len() > 1 {
+                format!("{field}[{k}]")
+            } else {
+                field.to_string()
+            };
+            MetricError::invalid(field, reason)
+        })?;
     }
+    Ok(())
+}
+
+fn check_finite3(field: &str, v: &Vector3<f64>) -> Result<(), MetricError> {
+    check_numbers(field, v.as_slice(), Quantity::Length)
 }
 
 impl Problem {
@@ -116,7 +133,7 @@ impl Problem {
     fn check_contact(j: usize, c: &Contact) -> Result<(), MetricError> {
         let field = |name: &str| format!("contacts[{j}].{name}");
         check_finite3(&field("position"), &c.position)?;
-        check_finite3(&field("normal"), &c.normal)?;
+        check_numbers(&field("normal"), c.normal.as_slice(), Quantity::Factor)?;
         let len = c.normal.norm();
         if (len - 1.0).abs() > UNIT_NORMAL_TOLERANCE {
             return Err(MetricError::invalid(
@@ -125,7 +142,7 @@ impl Problem {
             ));
         }
         if let Some(t) = c.tangent {
-            check_finite3(&field("tangent"), &t)?;
+            check_numbers(&field("tangent"), t.as_slice(), Quantity::Factor)?;
             let projected = t - c.normal * c.normal.dot(&t);
             if projected.norm() <= 1e-9 * t.norm().max(1e-300) || t.norm() == 0.0 {
                 return Err(MetricError::invalid(
@@ -134,28 +151,30 @@ impl Problem {
                 ));
             }
         }
-        if !(c.friction.is_finite() && c.friction >= 0.0) {
+        if !(c.friction.is_finite() && (0.0..=MAX_FRICTION).contains(&c.friction)) {
             return Err(MetricError::invalid(
                 field("friction"),
-                format!("must be a finite number ≥ 0, got {}", c.friction),
-            ));
-        }
-        if !(c.torsional_friction.is_finite() && c.torsional_friction >= 0.0) {
-            return Err(MetricError::invalid(
-                field("torsional_friction"),
                 format!(
-                    "must be a finite number ≥ 0 (metres), got {}",
-                    c.torsional_friction
+                    "must be a number between 0 and {MAX_FRICTION:.0e}, got {}",
+                    c.friction
                 ),
             ));
         }
+        check_numbers(
+            &field("torsional_friction"),
+            &[c.torsional_friction],
+            Quantity::Length,
+        )?;
+        if c.torsional_friction < 0.0 {
+            return Err(MetricError::invalid(
+                field("torsional_friction"),
+                format!("must be ≥ 0 (metres), got {}", c.torsional_friction),
+            ));
+        }
         if let Some(n) = c.max_normal_force {
-            if !(n.is_finite() && n > 0.0) {
-                return Err(MetricError::invalid(
-                    field("max_normal_force"),
-                    format!("must be a finite number > 0 (newtons), got {n}"),
-                ));
-            }
+            numbers::check_positive(n, Quantity::Force).map_err(|reason| {
+                MetricError::invalid(field("max_normal_force"), format!("{reason} (newtons)"))
+            })?;
         }
         Ok(())
     }
@@ -178,10 +197,16 @@ impl Problem {
                 "must have at least one joint column",
             ));
         }
-        if j.iter().any(|x| !x.is_finite()) {
+        if let Some(x) = j
+            .iter()
+            .find(|x| numbers::check(**x, Quantity::Length).is_err())
+        {
             return Err(MetricError::invalid(
                 "jacobian",
-                "all entries must be finite numbers",
+                format!(
+                    "every entry must be a number within ±{:.0e} (m, or 1 per radian): {x} is not",
+                    numbers::MAX_LENGTH
+                ),
             ));
         }
         let a = &t.actuation;
@@ -195,10 +220,17 @@ impl Problem {
                 ),
             ));
         }
-        if a.matrix.iter().any(|x| !x.is_finite()) {
+        if let Some(x) = a
+            .matrix
+            .iter()
+            .find(|x| numbers::check(**x, Quantity::Force).is_err())
+        {
             return Err(MetricError::invalid(
                 "actuation.matrix",
-                "all entries must be finite numbers",
+                format!(
+                    "every entry must be a number within ±{:.0e} (N·m or N per unit activation): {x} is not",
+                    numbers::MAX_FORCE
+                ),
             ));
         }
         let n = a.matrix.ncols();
@@ -212,12 +244,7 @@ impl Problem {
                     ),
                 ));
             }
-            if bound.iter().any(|x| !x.is_finite()) {
-                return Err(MetricError::invalid(
-                    name,
-                    "all entries must be finite numbers",
-                ));
-            }
+            check_numbers(name, bound.as_slice(), Quantity::Factor)?;
         }
         if let Some(i) = (0..n).find(|&i| a.lower[i] > a.upper[i]) {
             return Err(MetricError::invalid(
@@ -326,19 +353,18 @@ impl Problem {
     }
 }
 
-/// A task wrench `t = [f; τ]` (N, N·m), validated to be finite and non-zero.
+/// A task wrench `t = [f; τ]` (N, N·m), validated by [`check_wrench`].
 pub fn check_task_wrench(i: usize, t: &Vector6<f64>) -> Result<(), MetricError> {
-    if t.iter().any(|x| !x.is_finite()) {
-        return Err(MetricError::invalid(
-            format!("task[{i}]"),
-            "all entries must be finite numbers",
-        ));
-    }
+    check_wrench(t).map_err(|reason| MetricError::invalid(format!("task[{i}]"), reason))
+}
+
+/// Why a task wrench cannot be used, if it cannot: an entry that is not a number within
+/// ±[`numbers::MAX_FORCE`] (beyond it the wrench's norm, and so its direction, overflows), or
+/// the zero wrench, which has no direction.
+pub fn check_wrench(t: &Vector6<f64>) -> Result<(), String> {
+    numbers::check_all(t.as_slice(), Quantity::Force)?;
     if t.norm() == 0.0 {
-        return Err(MetricError::invalid(
-            format!("task[{i}]"),
-            "a task wrench must not be zero (it has no direction)",
-        ));
+        return Err("a task wrench must not be zero (it has no direction)".into());
     }
     Ok(())
 }

@@ -11,9 +11,10 @@ pub const GRAVITY: f64 = 9.81;
 /// Largest `count` of a sphere preset.
 const MAX_SPHERE_DIRECTIONS: usize = 100_000;
 
-/// A preset task, as written in a TOML file (`preset = "support"` and its parameters).
+/// A preset task, as written in a TOML file (`preset = "support"` and its parameters; read as
+/// the preset's name holding its parameters, `{ support = { mass = 1 } }`).
 #[derive(Debug, Clone, PartialEq, Deserialize)]
-#[serde(tag = "preset", rename_all = "snake_case", deny_unknown_fields)]
+#[serde(rename_all = "snake_case", deny_unknown_fields)]
 pub enum Preset {
     /// Hold the object against gravity: a force `m g` (or `force`) against `gravity`, with
     /// disturbances of `disturbance` N along the five other signed directions of a frame
@@ -138,6 +139,7 @@ impl Preset {
     pub fn task(&self, source: &str) -> Result<Task, TaskError> {
         let invalid = |field: &str, reason: &str| TaskError::Invalid {
             path: source.to_string(),
+            at: String::new(),
             field: field.to_string(),
             reason: reason.to_string(),
         };
