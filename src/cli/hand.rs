@@ -1,5 +1,6 @@
 //! `tendongrasp hand fk`.
 
+use super::doing::doing;
 use super::reach::Reach;
 use anyhow::Context;
 use clap::{Args, Subcommand};
@@ -53,17 +54,12 @@ fn wxyz(q: &UnitQuaternion<f64>) -> [f64; 4] {
 }
 
 fn fk(args: FkArgs) -> anyhow::Result<()> {
+    let _doing = doing(format!("loading the hand {}", args.file.display()));
     let model = load_hand(&args.file)?;
     let mut state = HandState::new(&model);
     if let Some(path) = &args.joints {
-        let text = std::fs::read_to_string(path)
-            .with_context(|| format!("{}: cannot read the file", path.display()))?;
-        let values: BTreeMap<String, f64> = serde_json::from_str(&text).with_context(|| {
-            format!(
-                "{}: expected a JSON object of joint names to numbers",
-                path.display()
-            )
-        })?;
+        let _doing = doing(format!("reading the joint values {}", path.display()));
+        let values = read_joint_values(path)?;
         for (name, value) in &values {
             let warning = state
                 .set_joint(&model, name, *value)
@@ -131,6 +127,24 @@ fn fk(args: FkArgs) -> anyhow::Result<()> {
     Ok(())
 }
 
+/// A JSON object of joint names to numbers, read through the size-limited reader.
+fn read_joint_values(path: &std::path::Path) -> anyhow::Result<BTreeMap<String, f64>> {
+    let text = tendongrasp::format::read_text(
+        path,
+        tendongrasp::format::MAX_PROBLEM_FILE_BYTES,
+        "a joint-values file",
+    )?;
+    serde_json::from_str(&text).map_err(|e| {
+        anyhow::anyhow!(
+            "{}: line {}, column {}: expected a JSON object of joint names to numbers ({})",
+            path.display(),
+            e.line(),
+            e.column(),
+            tendongrasp::format::redact(e.to_string().split(" at line ").next().unwrap_or(""))
+        )
+    })
+}
+
 fn kind(k: JointKind) -> &'static str {
     match k {
         JointKind::Hinge => "hinge",
@@ -149,7 +163,9 @@ fn digits_text(v: &Value) -> String {
 }
 
 fn info(args: InfoArgs) -> anyhow::Result<()> {
+    let _doing = doing(format!("loading the hand {}", args.file.display()));
     let model = load_hand(&args.file)?;
+    let _doing = doing("computing what its actuators reach");
     let state = HandState::new(&model);
     let Reach {
         digits,

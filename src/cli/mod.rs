@@ -1,5 +1,6 @@
 //! Command-line arguments and dispatch.
 
+mod doing;
 mod fit;
 mod forces;
 mod hand;
@@ -39,6 +40,8 @@ enum Command {
 
 /// Runs the parsed command.
 pub fn run(cli: Cli) -> anyhow::Result<()> {
+    let command_line: Vec<String> = std::env::args().skip(1).collect();
+    let _doing = doing::doing(format!("running `tendongrasp {}`", command_line.join(" ")));
     match cli.command {
         Command::Solve(args) => solve::run(args),
         Command::Object(command) => object::run(command),
@@ -50,7 +53,8 @@ pub fn run(cli: Cli) -> anyhow::Result<()> {
 }
 
 /// Replaces Rust's panic output (a message and a backtrace hint) with a short report: a panic is
-/// a bug in this program, never the user's fault.
+/// a bug in this program, never the user's fault. The report names what was being done (the
+/// command line and the file being read, see [`doing`]) and asks for a report.
 pub fn install_panic_message() {
     std::panic::set_hook(Box::new(|info| {
         // Output piped into a program that stopped reading (`| head`): end quietly, as a
@@ -68,8 +72,14 @@ pub fn install_panic_message() {
             .location()
             .map(|l| format!(" at {}:{}", l.file(), l.line()))
             .unwrap_or_default();
+        let what = doing::current();
+        let what = if what.is_empty() {
+            String::new()
+        } else {
+            format!(" while {what}")
+        };
         eprintln!(
-            "error: internal error{location}; please report it with the input that caused it"
+            "error: internal error{location}{what}: {message}\nThis is a bug in tendongrasp, not in the input: please report it with the command line and the files it names."
         );
     }));
 }

@@ -1,14 +1,20 @@
 //! `tendongrasp object info|sample`.
 
+use super::doing::doing;
 use clap::{Args, Subcommand};
 use serde_json::json;
+use std::io::Write;
 use std::path::{Path, PathBuf};
 use tendongrasp::object::{
     load_mesh, repair, sample_even, sample_surface, MassProperties, RepairReport, TriangleMesh,
 };
 
-/// Largest accepted `--count`.
-const MAX_SAMPLES: usize = 10_000_000;
+/// Largest accepted `--count` (the points are held in memory, 56 bytes each, and printed).
+pub const MAX_SAMPLES: usize = 1_000_000;
+
+/// Largest accepted `--count` with `--even`: farthest-point selection compares every chosen
+/// point with a pool of 20 · count, `20 · count²` distances (5·10⁸ at the limit, about a second).
+pub const MAX_EVEN_SAMPLES: usize = 5_000;
 
 #[derive(Debug, Subcommand)]
 pub enum ObjectCommand {
@@ -60,6 +66,7 @@ pub fn run(command: ObjectCommand) -> anyhow::Result<()> {
 
 /// Loads and repairs, printing the loader's warnings on stderr.
 fn load(path: &Path, scale: f64) -> anyhow::Result<(TriangleMesh, RepairReport)> {
+    let _doing = doing(format!("loading the mesh {}", path.display()));
     let loaded = load_mesh(path, scale)?;
     for w in &loaded.warnings {
         eprintln!("warning: {w}");
@@ -78,6 +85,7 @@ fn load(path: &Path, scale: f64) -> anyhow::Result<(TriangleMesh, RepairReport)>
 
 fn info(args: InfoArgs) -> anyhow::Result<()> {
     let (mesh, report) = load(&args.file, args.scale)?;
+    let _doing = doing(format!("measuring {}", args.file.display()));
     let mass = MassProperties::with_density(&mesh, &report, 1000.0).ok();
     let [lo, hi] = mesh.bounds();
     let value = json!({
@@ -136,32 +144,44 @@ fn info(args: InfoArgs) -> anyhow::Result<()> {
 }
 
 fn sample(args: SampleArgs) -> anyhow::Result<()> {
-    if args.count == 0 || args.count > MAX_SAMPLES {
+    let limit = if args.even {
+        MAX_EVEN_SAMPLES
+    } else {
+        MAX_SAMPLES
+    };
+    if args.count == 0 || args.count > limit {
         anyhow::bail!(
-            "--count must be between 1 and {MAX_SAMPLES}, got {}",
+            "--count must be between 1 and {limit}{}, got {}",
+            if args.even { " with --even" } else { "" },
             args.count
         );
     }
     let (mesh, _) = load(&args.file, args.scale)?;
+    let _doing = doing(format!("sampling {}", args.file.display()));
     let samples = if args.even {
         sample_even(&mesh, args.count, args.seed)
     } else {
         sample_surface(&mesh, args.count, args.seed)
     };
+    // Written as they come: the output is never held in memory twice.
+    let mut out = std::io::BufWriter::new(std::io::stdout().lock());
     if args.json {
-        let list: Vec<_> = samples
-            .iter()
-            .map(|s| json!({ "point": [s.point.x, s.point.y, s.point.z], "normal": [s.normal.x, s.normal.y, s.normal.z], "triangle": s.triangle }))
-            .collect();
-        println!("{}", serde_json::to_string(&json!({ "samples": list }))?);
+        write!(out, "{{\"samples\":[")?;
+        for (k, s) in samples.iter().enumerate() {
+            let sample = json!({ "point": [s.point.x, s.point.y, s.point.z], "normal": [s.normal.x, s.normal.y, s.normal.z], "triangle": s.triangle });
+            write!(out, "{}{sample}", if k > 0 { "," } else { "" })?;
+        }
+        writeln!(out, "]}}")?;
     } else {
-        println!("# x y z nx ny nz (m; outward unit normal)");
+        writeln!(out, "# x y z nx ny nz (m; outward unit normal)")?;
         for s in &samples {
-            println!(
+            writeln!(
+                out,
                 "{:.6} {:.6} {:.6} {:.6} {:.6} {:.6}",
                 s.point.x, s.point.y, s.point.z, s.normal.x, s.normal.y, s.normal.z
-            );
+            )?;
         }
     }
+    out.flush()?;
     Ok(())
 }

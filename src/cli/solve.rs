@@ -30,6 +30,7 @@ enum BackendArg {
 }
 
 pub fn run(args: SolveArgs) -> anyhow::Result<()> {
+    let _doing = super::doing::doing(format!("solving {}", args.file.display()));
     let spec = read_problem(&args.file)?;
     let backend = match args.backend {
         None => Backend::Auto,

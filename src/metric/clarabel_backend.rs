@@ -4,11 +4,20 @@
 //! s ∈ K` with `q = −e_α`; each direction only overwrites the six entries of the α column
 //! (`−s` in the wrench rows) through `update_A`, so the sparsity pattern, the equilibration and
 //! the symbolic factorisation are reused.
+//!
+//! Forces are solved for in units of a force scale `S` (see [`force_scale`]): with `f = S f̃`,
+//! `α = S α̃`, `τ = S τ̃`, the wrench and friction rows are unchanged (they are homogeneous in
+//! the forces), the caps become `n·f̃ ≤ N/S` and the joint rows `Jᵀ f̃ = (M/S) a`. The solver then
+//! sees numbers near 1 whatever the units: without this, clarabel's absolute tolerances let a
+//! problem with 1e9 N caps stop "solved" at α = 6.4e6 instead of 1e9. Every optimum is then
+//! checked against the original problem ([`constraint_violation`]) and by its duality gap; one
+//! that fails either is reported `failed`, never `optimal`.
 
 use super::error::MetricError;
 use super::layout::{VariableLayout, ALPHA};
 use super::parametrisation::{ForceSet, PyramidForm};
 use super::problem::Problem;
+use super::residual::constraint_violation;
 use super::solution::{unbounded_message, DirectionSolution, DirectionStatus, INFEASIBLE_MESSAGE};
 use super::DirectionSolver;
 use clarabel::algebra::CscMatrix;
@@ -21,9 +30,50 @@ use nalgebra::Vector6;
 pub struct ClarabelSolver {
     solver: DefaultSolver<f64>,
     layout: VariableLayout,
-    has_transmission: bool,
+    /// The problem, to check each optimum against.
+    problem: Problem,
+    /// The force scale `S` of the module's documentation.
+    scale: f64,
     /// Contact forces along an unboundedness certificate.
     ray_forces: Vec<nalgebra::Vector3<f64>>,
+    /// The optimum in the problem's units.
+    unscaled: Vec<f64>,
+}
+
+/// Largest relative constraint violation and duality gap of an optimum reported `optimal`:
+/// clarabel's own tolerances for an "almost solved" problem (1e-4 on feasibility, 5e-5 on the
+/// gap), so that the check rejects what is wrong, not what is merely less precise.
+const OPTIMUM_TOLERANCE: f64 = 1e-4;
+
+/// The force scale of a problem: the largest joint torque the actuators can produce divided by
+/// the largest lever arm (a force the joints can resist) for a hand, the largest normal-force
+/// cap for the abstract model (whose forces only the caps bound), 1 when neither gives one.
+pub fn force_scale(problem: &Problem) -> f64 {
+    let caps = problem
+        .contacts()
+        .iter()
+        .filter_map(|c| c.max_normal_force)
+        .fold(0.0, f64::max);
+    let scale = match problem.transmission() {
+        Some(t) => {
+            let a = &t.actuation;
+            let torque = (0..a.matrix.ncols())
+                .map(|k| a.matrix.column(k).amax() * a.lower[k].abs().max(a.upper[k].abs()))
+                .fold(0.0, f64::max);
+            let lever = t.jacobian.amax();
+            if lever > 0.0 && torque > 0.0 {
+                torque / lever
+            } else {
+                caps
+            }
+        }
+        None => caps,
+    };
+    if scale.is_finite() && scale > 0.0 {
+        scale
+    } else {
+        1.0
+    }
 }
 
 /// Clarabel settings chosen for these small, dense, well-scaled problems:
@@ -73,7 +123,11 @@ impl ClarabelSolver {
     pub fn new(problem: &Problem, form: PyramidForm) -> Result<Self, MetricError> {
         let layout = VariableLayout::new(problem, form);
         let n = layout.len;
-        let eq = layout.equality_matrix(problem);
+        let scale = force_scale(problem);
+        let mut eq = layout.equality_matrix(problem);
+        // Joint rows: Jᵀ f̃ − (M/S) a = 0.
+        eq.columns_mut(layout.activation_offset, n - layout.activation_offset)
+            .scale_mut(1.0 / scale);
         let mut rows = Rows {
             entries: Vec::new(),
             b: Vec::new(),
@@ -115,7 +169,7 @@ impl ClarabelSolver {
                 .map(|(k, &v)| (o + k, v))
                 .collect();
             if let Some(cap) = contact.max_normal_force {
-                rows.push(&normal, cap);
+                rows.push(&normal, cap / scale);
             }
             if let Some(t) = layout.torsion_index[j] {
                 let gamma = contact.torsional_friction;
@@ -163,8 +217,10 @@ impl ClarabelSolver {
         Ok(ClarabelSolver {
             solver,
             layout,
-            has_transmission: problem.transmission().is_some(),
+            problem: problem.clone(),
+            scale,
             ray_forces: Vec::new(),
+            unscaled: Vec::new(),
         })
     }
 }
@@ -204,13 +260,33 @@ impl DirectionSolver for ClarabelSolver {
         let sol = &self.solver.solution;
         match sol.status {
             SolverStatus::Solved | SolverStatus::AlmostSolved => {
-                self.layout.write_optimum(&sol.x, out)
+                // Back to the problem's units: α, forces and moments times S.
+                self.unscaled.clear();
+                self.unscaled.extend_from_slice(&sol.x);
+                self.unscaled[..self.layout.activation_offset]
+                    .iter_mut()
+                    .for_each(|x| *x *= self.scale);
+                let gap = (sol.obj_val - sol.obj_val_dual).abs();
+                self.layout.write_optimum(&self.unscaled, out);
+                let violation = constraint_violation(&self.problem, s, out);
+                let alpha = out.alpha.unwrap_or(f64::NAN).abs();
+                let trusted = violation <= OPTIMUM_TOLERANCE * self.scale.max(alpha).max(1.0)
+                    && gap <= OPTIMUM_TOLERANCE * sol.obj_val.abs().max(1.0);
+                if !trusted {
+                    out.set_without_optimum(
+                        DirectionStatus::Failed,
+                        format!(
+                            "clarabel's optimum fails the check (constraint violation {violation:.3e}, relative duality gap {:.3e})",
+                            gap / sol.obj_val.abs().max(1.0)
+                        ),
+                    );
+                }
             }
             SolverStatus::DualInfeasible | SolverStatus::AlmostDualInfeasible => {
                 self.layout.write_forces(&sol.x, &mut self.ray_forces);
                 out.set_without_optimum(
                     DirectionStatus::Unbounded,
-                    unbounded_message(&self.ray_forces, self.has_transmission),
+                    unbounded_message(&self.ray_forces, self.problem.transmission().is_some()),
                 )
             }
             SolverStatus::PrimalInfeasible | SolverStatus::AlmostPrimalInfeasible => {

@@ -90,10 +90,13 @@ fn check_finite3(field: &str, v: &Vector3<f64>) -> Result<(), MetricError> {
 impl Problem {
     /// Validates and builds a problem.
     ///
-    /// Errors name the field: at least one contact; finite positions; unit normals
-    /// (`| ‖n‖ − 1 | ≤ 1e-6`); tangents not parallel to the normal; μ ≥ 0, γ ≥ 0, N > 0; pyramid
+    /// Errors name the field: at least one contact; unit normals (`| ‖n‖ − 1 | ≤ 1e-6`);
+    /// tangents not parallel to the normal; `0 ≤ μ ≤` [`MAX_FRICTION`], γ ≥ 0, N > 0; pyramid
     /// sides in `3..=1024`; a Jacobian with `Σ (3 + soft_j)` rows; an actuation matrix with one row
-    /// per joint; activation bounds of matching length with `lower ≤ upper`; all numbers finite.
+    /// per joint; activation bounds of matching length with `lower ≤ upper`; every number finite
+    /// and within the bounds of [`crate::numbers`] (positions, γ and Jacobian entries as lengths,
+    /// caps and actuation entries as forces, directions and activation bounds as factors), so
+    /// that no product the solvers form overflows.
     pub fn new(
         contacts: Vec<Contact>,
         wrench_origin: Vector3<f64>,
