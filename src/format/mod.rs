@@ -2,6 +2,7 @@
 //! the size-limited reader and content-free messages every input file goes through.
 
 mod error;
+mod magnitudes;
 mod problem_file;
 mod read;
 mod redact;

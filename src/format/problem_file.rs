@@ -149,7 +149,8 @@ impl std::fmt::Display for ParseFailure {
     }
 }
 
-/// Deserialises JSON text, reporting the path of the field where it failed.
+/// Deserialises JSON text, reporting the path of the field where it failed; a number beyond
+/// ±[`crate::numbers::MAX_FORCE`] is an error at its line and column.
 pub(crate) fn deserialize_json<T: serde::de::DeserializeOwned>(
     text: &str,
 ) -> Result<T, ParseFailure> {
@@ -179,6 +180,7 @@ pub(crate) fn deserialize_json<T: serde::de::DeserializeOwned>(
         line: e.line(),
         column: e.column(),
     })?;
+    super::magnitudes::check_magnitudes(text)?;
     Ok(value)
 }
 

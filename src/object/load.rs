@@ -113,7 +113,7 @@ pub fn load_mesh_scaled(path: &Path, scale: [f64; 3]) -> Result<LoadedMesh, Obje
     let extent = (hi - lo).amax();
     if extent > 2.0 {
         warnings.push(format!(
-            "{}: the mesh is {extent:.4} m across; if the file is in millimetres, pass --scale 0.001",
+            "{}: the mesh is {extent:.1} m across; if the file is in millimetres, pass --scale 0.001",
             path.display()
         ));
     }

@@ -1,0 +1,361 @@
+//! Hostile meshes, tasks, problem files and paths: endless files stop at a size limit, errors
+//! never quote a file that is not of the expected kind, meaningless values are refused, and
+//! messages name the file, the line and the field.
+
+use nalgebra::{Isometry3, Point3, Vector3};
+use std::path::{Path, PathBuf};
+use std::process::{Command, Output};
+use tendongrasp::object::{load_mesh, Collider, ObjectShape, TriangleMesh};
+use tendongrasp::task::Task;
+
+fn folder(test: &str) -> PathBuf {
+    let dir = std::env::temp_dir().join(format!(
+        "tendongrasp-hostile-files-{}-{test}",
+        std::process::id()
+    ));
+    std::fs::create_dir_all(&dir).unwrap();
+    dir
+}
+
+fn write(dir: &Path, name: &str, bytes: impl AsRef<[u8]>) -> PathBuf {
+    let path = dir.join(name);
+    std::fs::write(&path, bytes).unwrap();
+    path
+}
+
+fn tendongrasp(args: &[&str]) -> Output {
+    Command::new(env!("CARGO_BIN_EXE_tendongrasp"))
+        .args(args)
+        .current_dir(env!("CARGO_MANIFEST_DIR"))
+        .output()
+        .expect("run tendongrasp")
+}
+
+/// The command fails with a message (exit 1, not a panic's 101) containing every one of
+/// `words`; returns the message.
+fn fails_with(out: &Output, words: &[&str]) -> String {
+    let stderr = String::from_utf8_lossy(&out.stderr).to_string();
+    assert_eq!(out.status.code(), Some(1), "{stderr}");
+    for w in words {
+        assert!(stderr.contains(w), "expected `{w}` in: {stderr}");
+    }
+    assert!(!stderr.contains("internal error"), "{stderr}");
+    stderr
+}
+
+/// Loading the mesh fails with an error naming the file and containing `words`.
+fn mesh_fails(path: &Path, words: &[&str]) {
+    let e = load_mesh(path, 1.0).map(|_| ()).unwrap_err().to_string();
+    let name = path.file_name().unwrap().to_str().unwrap();
+    assert!(e.contains(name), "expected the file name in: {e}");
+    for w in words {
+        assert!(e.contains(w), "expected `{w}` in: {e}");
+    }
+}
+
+#[cfg(target_os = "linux")]
+#[test]
+fn endless_files_stop_at_the_size_limit() {
+    let dir = folder("endless");
+    let zero = |name: &str| {
+        let link = dir.join(name);
+        let _ = std::fs::remove_file(&link);
+        std::os::unix::fs::symlink("/dev/zero", &link).unwrap();
+        link
+    };
+    fails_with(
+        &tendongrasp(&["hand", "info", "/dev/zero"]),
+        &["/dev/zero", "larger than"],
+    );
+    let mesh = zero("zero.obj");
+    fails_with(
+        &tendongrasp(&["object", "info", mesh.to_str().unwrap()]),
+        &["zero.obj", "larger than", "a mesh"],
+    );
+    let task = zero("zero.toml");
+    fails_with(
+        &tendongrasp(&[
+            "score",
+            "--grasp",
+            "grasps/shadow_pinch_bottle.json",
+            "--task",
+            task.to_str().unwrap(),
+        ]),
+        &["zero.toml", "larger than", "a task file"],
+    );
+    fails_with(
+        &tendongrasp(&["solve", "/dev/zero"]),
+        &["/dev/zero", "larger than"],
+    );
+}
+
+#[test]
+fn sampling_counts_are_capped() {
+    let out = tendongrasp(&[
+        "object",
+        "sample",
+        "objects/sphere.obj",
+        "--count",
+        "20000",
+        "--even",
+    ]);
+    fails_with(&out, &["--count", "5000", "--even"]);
+    let out = tendongrasp(&[
+        "object",
+        "sample",
+        "objects/sphere.obj",
+        "--count",
+        "2000000",
+    ]);
+    fails_with(&out, &["--count", "1000000"]);
+    let out = tendongrasp(&[
+        "object",
+        "sample",
+        "objects/sphere.obj",
+        "--count",
+        "3",
+        "--json",
+    ]);
+    let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    assert_eq!(v["samples"].as_array().unwrap().len(), 3);
+}
+
+#[test]
+fn errors_never_quote_a_file_of_another_kind() {
+    let dir = folder("leak");
+    let secret = "AKIAIOSFODNN7EXAMPLESECRET";
+    let credentials = write(
+        &dir,
+        "credentials",
+        format!("[default]\naws_secret_access_key = {secret}\n"),
+    );
+    let quoted = write(
+        &dir,
+        "quoted",
+        format!("[default]\naws_secret_access_key = \"{secret}\"\n"),
+    );
+    let grasp: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string("grasps/shadow_pinch_bottle.json").unwrap())
+            .unwrap();
+    let root = Path::new(env!("CARGO_MANIFEST_DIR"));
+    for (name, task, words) in [
+        (
+            "unquoted",
+            &credentials,
+            vec!["credentials", "line 2, column 25"],
+        ),
+        (
+            "quoted",
+            &quoted,
+            vec!["quoted", "line 1", "unknown key `default`"],
+        ),
+    ] {
+        let mut g = grasp.clone();
+        g["task"] = task.to_str().unwrap().into();
+        g["hand"] = root.join("hands/shadow_hand.xml").to_str().unwrap().into();
+        g["object"] = root.join("objects/bottle.obj").to_str().unwrap().into();
+        let path = write(&dir, &format!("{name}.json"), g.to_string());
+        let stderr = fails_with(
+            &tendongrasp(&["score", "--grasp", path.to_str().unwrap()]),
+            &words,
+        );
+        assert!(
+            !stderr.contains(secret) && !stderr.contains("aws_secret"),
+            "{stderr}"
+        );
+    }
+    // A problem file's wrong-typed value is named by its field, not quoted.
+    let problem = write(
+        &dir,
+        "problem.json",
+        format!("{{\"contacts\": \"{secret}\", \"task\": []}}"),
+    );
+    let stderr = fails_with(
+        &tendongrasp(&["solve", problem.to_str().unwrap()]),
+        &["contacts", "a string"],
+    );
+    assert!(!stderr.contains(secret), "{stderr}");
+    // Neither does a hand file that is no XML, nor a mesh.
+    let stderr = fails_with(
+        &tendongrasp(&["hand", "info", credentials.to_str().unwrap()]),
+        &["credentials"],
+    );
+    assert!(!stderr.contains(secret), "{stderr}");
+    let obj = write(&dir, "secret.obj", format!("v {secret} 0 0\n"));
+    let stderr = fails_with(
+        &tendongrasp(&["object", "info", obj.to_str().unwrap()]),
+        &["secret.obj", "line 1"],
+    );
+    assert!(!stderr.contains(secret), "{stderr}");
+}
+
+#[test]
+fn meshes_without_a_surface_and_overflowing_values_are_refused() {
+    let dir = folder("meaningless");
+    let cases: [(&str, &str, &[&str]); 4] = [
+        (
+            "same.obj",
+            "v 1 1 1\nv 1 1 1\nv 1 1 1\nf 1 2 3\nf 3 2 1\n",
+            &["no triangles left"],
+        ),
+        (
+            "line.obj",
+            "v 0 0 0\nv 1 0 0\nv 2 0 0\nf 1 2 3\n",
+            &["no triangles left"],
+        ),
+        (
+            "edges.obj",
+            "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2\nf 2 3\n",
+            &["line 4", "at least 3 vertices"],
+        ),
+        (
+            "huge.obj",
+            "v 0 0 0\nv 1e200 0 0\nv 0 1 0\nf 1 2 3\n",
+            &["line 2", "beyond", "scale"],
+        ),
+    ];
+    for (name, text, words) in cases {
+        let path = write(&dir, name, text);
+        mesh_fails(&path, words);
+        fails_with(
+            &tendongrasp(&["object", "info", path.to_str().unwrap()]),
+            words,
+        );
+    }
+    // Queries never hand parry a point it cannot square, nor a collider that is no number.
+    let mesh = load_mesh(&PathBuf::from("objects/sphere.obj"), 1.0)
+        .unwrap()
+        .mesh;
+    let (mesh, report) = tendongrasp::object::repair(&mesh);
+    let shape = ObjectShape::new(mesh, report.watertight()).unwrap();
+    for p in [
+        Point3::new(1e200, 0.0, 0.0),
+        Point3::new(f64::NAN, 0.0, 0.0),
+    ] {
+        let _ = shape.closest_point(&p);
+        let _ = shape.signed_distance(&p);
+        let _ = shape.cast_ray(&p, &Vector3::x(), 1.0);
+    }
+    let far = Isometry3::translation(1e200, 0.0, 0.0);
+    let sphere = Collider::Sphere { radius: 0.01 };
+    assert!(shape.nearest_contact(&sphere, &far, 0.001).is_none());
+    assert_eq!(
+        shape.penetration(
+            &Collider::Sphere { radius: f64::NAN },
+            &Isometry3::identity()
+        ),
+        0.0
+    );
+    assert!(ObjectShape::new(
+        TriangleMesh {
+            vertices: vec![],
+            triangles: vec![]
+        },
+        true
+    )
+    .is_err());
+
+    // A task wrench whose norm overflows and a friction far beyond any material are errors,
+    // not "unbounded: the contact has no max_normal_force cap".
+    let bottle = std::fs::read_to_string("problems/bottle_abstract.json").unwrap();
+    for (name, from, to, field) in [
+        ("wrench.json", "[0, 10, 0]", "[0, 1e308, 0]", "line"),
+        ("mu.json", "\"friction\": 0.8", "\"friction\": 1e13", "line"),
+        (
+            "mu3.json",
+            "\"friction\": 0.8",
+            "\"friction\": 5000",
+            "contacts[0].friction",
+        ),
+        ("cap.json", "13.94", "2e12", "line"),
+    ] {
+        let path = write(&dir, name, bottle.replacen(from, to, 1));
+        fails_with(
+            &tendongrasp(&["solve", path.to_str().unwrap()]),
+            &[name, field],
+        );
+    }
+    let e = Task::parse("wrenches = [[1e300, 0, 0]]", "t.toml")
+        .unwrap_err()
+        .to_string();
+    assert!(e.contains("wrenches[0]") && e.contains("beyond"), "{e}");
+}
+
+#[test]
+fn clarabel_is_right_for_caps_of_a_billion_newtons() {
+    let dir = folder("clarabel");
+    let bottle = std::fs::read_to_string("problems/bottle_abstract.json").unwrap();
+    let path = write(&dir, "big.json", bottle.replace("13.94", "1e9"));
+    for backend in ["simplex", "clarabel"] {
+        let out = tendongrasp(&[
+            "solve",
+            path.to_str().unwrap(),
+            "--json",
+            "--backend",
+            backend,
+        ]);
+        assert!(
+            out.status.success(),
+            "{}",
+            String::from_utf8_lossy(&out.stderr)
+        );
+        let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+        // Along ±x one contact pushes with its full cap: α = 1e9.
+        for d in [1, 2] {
+            let alpha = v["directions"][d]["alpha"].as_f64().unwrap();
+            assert!((alpha - 1e9).abs() <= 1e-5 * 1e9, "{backend}: α = {alpha}");
+        }
+        let q = v["quality"].as_f64().unwrap();
+        assert!(
+            (q - 2.0 * 0.8 * 1e9 / 10.0).abs() <= 1e-5 * q,
+            "{backend}: Q = {q}"
+        );
+    }
+}
+
+#[test]
+fn messages_name_the_line_and_the_field() {
+    let dir = folder("messages");
+    let cases: [(&str, &[u8], &[&str]); 5] = [
+        ("latin1.obj", b"# caf\xe9\nv 0 0 0\nv 1 0 0\nv 0 1 \xe9\nf 1 2 3\n", &["line 4", "not UTF-8"]),
+        ("face.obj", b"v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\nf 1 2 9\n", &["line 5", "corner 3"]),
+        (
+            "noz.ply",
+            b"ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\nelement face 1\nproperty list uchar int vertex_indices\nend_header\n0 0\n1 0\n0 1\n3 0 1 2\n",
+            &["header", "no `z` property"],
+        ),
+        ("nan.stl", b"solid s\nfacet normal 0 0 1\nouter loop\nvertex 0 0 nan\n", &["line 4", "coordinate 3"]),
+        ("count.msh", &[0xff, 0xff, 0xff, 0xff, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0], &["header", "non-negative"]),
+    ];
+    for (name, bytes, words) in cases {
+        mesh_fails(&write(&dir, name, bytes), words);
+    }
+    // The millimetre warning prints a short number.
+    let mm = write(
+        &dir,
+        "mm.obj",
+        "v 0 0 0\nv 1234.56789 0 0\nv 0 1 0\nf 1 2 3\n",
+    );
+    let out = tendongrasp(&["object", "info", mm.to_str().unwrap()]);
+    let stderr = String::from_utf8_lossy(&out.stderr);
+    assert!(stderr.contains("1234.6 m across"), "{stderr}");
+    // A misspelt task key is named, at its line.
+    let e = Task::parse("frame = \"object\"\nwrenchs = [[1, 0, 0]]", "typo.toml")
+        .unwrap_err()
+        .to_string();
+    assert!(
+        e.contains("typo.toml: line 2") && e.contains("`wrenchs`"),
+        "{e}"
+    );
+    // An error's text is printed once.
+    let bad = write(
+        &dir,
+        "bad.xml",
+        "<mujoco><worldbody><body><joint range=\"2 1\"/></body></worldbody></mujoco>",
+    );
+    let stderr = fails_with(
+        &tendongrasp(&["hand", "info", bad.to_str().unwrap()]),
+        &["range"],
+    );
+    assert_eq!(stderr.matches("exceeds").count(), 1, "{stderr}");
+}
