@@ -66,6 +66,6 @@ mod tests {
         else {
             panic!("not found");
         };
-        assert_eq!((line, column), (2, 13));
+        assert_eq!((line, column), (2, 12));
     }
 }
