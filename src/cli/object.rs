@@ -130,6 +130,9 @@ fn info(args: InfoArgs) -> anyhow::Result<()> {
             );
             println!("  centre of mass [{:.5}, {:.5}, {:.5}] m", c.x, c.y, c.z);
         }
+        None if report.watertight() => {
+            println!("  volume         undefined (the mesh encloses no volume)")
+        }
         None => println!("  volume         undefined (open mesh)"),
     }
     println!(

@@ -261,10 +261,14 @@ fn convert(raw: RawProblem) -> Result<ProblemSpec, MetricError> {
     };
     let origin = Vector3::from(raw.wrench_origin.unwrap_or([0.0; 3]));
     let problem = Problem::new(contacts, origin, friction_model, transmission)?;
-    if raw.task.is_empty() {
+    if raw.task.is_empty() || raw.task.len() > crate::metric::MAX_TASK_WRENCHES {
         return Err(MetricError::invalid(
             "task",
-            "at least one task wrench is required",
+            format!(
+                "give between 1 and {} task wrenches, got {}",
+                crate::metric::MAX_TASK_WRENCHES,
+                raw.task.len()
+            ),
         ));
     }
     let task = raw

@@ -90,10 +90,8 @@ pub fn find_pads(model: &HandModel, path: &Path) -> Result<Vec<Pad>, HandError> 
 
 fn read_sidecar(model: &HandModel, path: &Path) -> Result<Vec<Pad>, HandError> {
     let name = path.display().to_string();
-    let text = std::fs::read_to_string(path).map_err(|cause| HandError::Io {
-        path: name.clone(),
-        cause,
-    })?;
+    let text =
+        crate::format::read_text(path, crate::format::MAX_PROBLEM_FILE_BYTES, "a pads file")?;
     let file: SidecarFile = serde_json::from_str(&text).map_err(|e| HandError::Xml {
         path: name.clone(),
         message: format!("not a pads file: {e}"),

@@ -5,10 +5,12 @@
 //! (`−s` in the wrench rows) through `update_A`, so the sparsity pattern, the equilibration and
 //! the symbolic factorisation are reused.
 //!
-//! Forces are solved for in units of a force scale `S` (see [`force_scale`]): with `f = S f̃`,
-//! `α = S α̃`, `τ = S τ̃`, the wrench and friction rows are unchanged (they are homogeneous in
-//! the forces), the caps become `n·f̃ ≤ N/S` and the joint rows `Jᵀ f̃ = (M/S) a`. The solver then
-//! sees numbers near 1 whatever the units: without this, clarabel's absolute tolerances let a
+//! Forces are solved for in units of a force scale `S` (see [`force_scale`]) and activations in
+//! units of their bounds: with `f = S f̃`, `α = S α̃`, `τ = S τ̃` and `a_k = c_k ã_k`
+//! (`c_k = max(|lower_k|, |upper_k|)`), the wrench and friction rows are unchanged (they are
+//! homogeneous in the forces), the caps become `n·f̃ ≤ N/S`, the joint rows
+//! `Jᵀ f̃ = Σ_k (c_k/S) M_k ã_k` and the activation bounds `lower_k/c_k ≤ ã_k ≤ upper_k/c_k`
+//! (within [−1, 1]). The solver then sees numbers near 1 whatever the units: without this, clarabel's absolute tolerances let a
 //! problem with 1e9 N caps stop "solved" at α = 6.4e6 instead of 1e9. Every optimum is then
 //! checked against the original problem ([`constraint_violation`]) and by its duality gap; one
 //! that fails either is reported `failed`, never `optimal`.
@@ -34,6 +36,8 @@ pub struct ClarabelSolver {
     problem: Problem,
     /// The force scale `S` of the module's documentation.
     scale: f64,
+    /// The activation scales `c_k`.
+    activation_scales: Vec<f64>,
     /// Contact forces along an unboundedness certificate.
     ray_forces: Vec<nalgebra::Vector3<f64>>,
     /// The optimum in the problem's units.
@@ -45,9 +49,11 @@ pub struct ClarabelSolver {
 /// gap), so that the check rejects what is wrong, not what is merely less precise.
 const OPTIMUM_TOLERANCE: f64 = 1e-4;
 
-/// The force scale of a problem: the largest joint torque the actuators can produce divided by
-/// the largest lever arm (a force the joints can resist) for a hand, the largest normal-force
-/// cap for the abstract model (whose forces only the caps bound), 1 when neither gives one.
+/// The force scale of a problem: for a hand, the median over the actuators of the largest
+/// joint torque each produces divided by the largest lever arm (a force the joints can resist;
+/// the median, so that one actuator a billion times stronger than the others does not shrink
+/// every other force below the solver's tolerances); for the abstract model, whose forces only
+/// the caps bound, the largest normal-force cap; 1 when neither gives one.
 pub fn force_scale(problem: &Problem) -> f64 {
     let caps = problem
         .contacts()
@@ -57,15 +63,14 @@ pub fn force_scale(problem: &Problem) -> f64 {
     let scale = match problem.transmission() {
         Some(t) => {
             let a = &t.actuation;
-            let torque = (0..a.matrix.ncols())
-                .map(|k| a.matrix.column(k).amax() * a.lower[k].abs().max(a.upper[k].abs()))
-                .fold(0.0, f64::max);
             let lever = t.jacobian.amax();
-            if lever > 0.0 && torque > 0.0 {
-                torque / lever
-            } else {
-                caps
-            }
+            let mut forces: Vec<f64> = (0..a.matrix.ncols())
+                .map(|k| a.matrix.column(k).amax() * a.lower[k].abs().max(a.upper[k].abs()))
+                .filter(|f| *f > 0.0)
+                .map(|f| f / lever)
+                .collect();
+            forces.sort_by(f64::total_cmp);
+            forces.get(forces.len() / 2).copied().unwrap_or(caps)
         }
         None => caps,
     };
@@ -124,10 +129,22 @@ impl ClarabelSolver {
         let layout = VariableLayout::new(problem, form);
         let n = layout.len;
         let scale = force_scale(problem);
+        let activation_scales: Vec<f64> = problem.transmission().map_or(Vec::new(), |t| {
+            let a = &t.actuation;
+            (0..a.matrix.ncols())
+                .map(|k| {
+                    Some(a.lower[k].abs().max(a.upper[k].abs()))
+                        .filter(|c| *c > 0.0)
+                        .unwrap_or(1.0)
+                })
+                .collect()
+        });
         let mut eq = layout.equality_matrix(problem);
-        // Joint rows: Jᵀ f̃ − (M/S) a = 0.
-        eq.columns_mut(layout.activation_offset, n - layout.activation_offset)
-            .scale_mut(1.0 / scale);
+        // Joint rows: Jᵀ f̃ − Σ_k (c_k/S) M_k ã_k = 0.
+        for (k, c) in activation_scales.iter().enumerate() {
+            eq.column_mut(layout.activation_offset + k)
+                .scale_mut(c / scale);
+        }
         let mut rows = Rows {
             entries: Vec::new(),
             b: Vec::new(),
@@ -182,10 +199,10 @@ impl ClarabelSolver {
         }
         if let Some(t) = problem.transmission() {
             let act = &t.actuation;
-            for i in 0..act.matrix.ncols() {
+            for (i, c) in activation_scales.iter().enumerate() {
                 let col = layout.activation_offset + i;
-                rows.push(&[(col, 1.0)], act.upper[i]);
-                rows.push(&[(col, -1.0)], -act.lower[i]);
+                rows.push(&[(col, 1.0)], act.upper[i] / c);
+                rows.push(&[(col, -1.0)], -act.lower[i] / c);
             }
         }
         let nonneg_rows = rows.b.len() - zero_rows;
@@ -219,6 +236,7 @@ impl ClarabelSolver {
             layout,
             problem: problem.clone(),
             scale,
+            activation_scales,
             ray_forces: Vec::new(),
             unscaled: Vec::new(),
         })
@@ -260,12 +278,17 @@ impl DirectionSolver for ClarabelSolver {
         let sol = &self.solver.solution;
         match sol.status {
             SolverStatus::Solved | SolverStatus::AlmostSolved => {
-                // Back to the problem's units: α, forces and moments times S.
+                // Back to the problem's units: α, forces and moments times S, activations
+                // times c_k.
                 self.unscaled.clear();
                 self.unscaled.extend_from_slice(&sol.x);
-                self.unscaled[..self.layout.activation_offset]
+                let (forces, activations) =
+                    self.unscaled.split_at_mut(self.layout.activation_offset);
+                forces.iter_mut().for_each(|x| *x *= self.scale);
+                activations
                     .iter_mut()
-                    .for_each(|x| *x *= self.scale);
+                    .zip(&self.activation_scales)
+                    .for_each(|(x, c)| *x *= c);
                 let gap = (sol.obj_val - sol.obj_val_dual).abs();
                 self.layout.write_optimum(&self.unscaled, out);
                 let violation = constraint_violation(&self.problem, s, out);

@@ -36,7 +36,8 @@ pub use error::MetricError;
 pub use friction::{pyramid_edges, pyramid_facet_normals, FrictionModel, MAX_PYRAMID_SIDES};
 pub use parametrisation::PyramidForm;
 pub use problem::{
-    check_task_wrench, check_wrench, Actuation, Problem, Transmission, MAX_FRICTION,
+    check_task_wrench, check_wrench, Actuation, Problem, Transmission, MAX_ACTUATORS, MAX_CONTACTS,
+    MAX_FRICTION, MAX_JOINTS, MAX_LEVER_ARM, MAX_TASK_WRENCHES, MIN_FRICTION,
     UNIT_NORMAL_TOLERANCE,
 };
 pub use quality::{evaluate_quality, DirectionOutcome, Quality};

@@ -63,9 +63,33 @@ pub struct Problem {
     transmission: Option<Transmission>,
 }
 
+/// Most contacts of one problem: far beyond a hand's (a few dozen), and small enough for the
+/// dense simplex, whose basis has `(6 + joints + caps)²` entries.
+pub const MAX_CONTACTS: usize = 256;
+
+/// Largest distance of a contact from the wrench origin (m): torques are forces times these
+/// lever arms, and over a kilometre a force residual of 1e-6 N, within any solver's tolerance,
+/// becomes a torque of a newton-metre, so that no answer can be trusted; no grasp has such a
+/// lever (its origin is the object's centre of mass).
+pub const MAX_LEVER_ARM: f64 = 1e3;
+
+/// Most joints (Jacobian columns) of one problem.
+pub const MAX_JOINTS: usize = 1024;
+
+/// Most actuators (actuation matrix columns) of one problem.
+pub const MAX_ACTUATORS: usize = 4096;
+
+/// Most task wrenches of one task (one solve each).
+pub const MAX_TASK_WRENCHES: usize = 100_000;
+
 /// Largest friction coefficient μ (and the bound of every friction pyramid's edges): far above
 /// any material pair (rubber on glass is about 1–2), low enough for the solvers' tolerances.
 pub const MAX_FRICTION: f64 = 1e3;
+
+/// Smallest non-zero friction coefficient μ (MuJoCo's `mjMINMU`): below it a pyramid's facets
+/// are numerically degenerate and the solvers' answers meaningless; write 0 for a frictionless
+/// contact.
+pub const MIN_FRICTION: f64 = 1e-5;
 
 /// Every entry of `values` passes [`numbers::check`] as `quantity`; else an error naming
 /// `field` (and the entry, for several).
@@ -90,8 +114,10 @@ fn check_finite3(field: &str, v: &Vector3<f64>) -> Result<(), MetricError> {
 impl Problem {
     /// Validates and builds a problem.
     ///
-    /// Errors name the field: at least one contact; unit normals (`| ‖n‖ − 1 | ≤ 1e-6`);
-    /// tangents not parallel to the normal; `0 ≤ μ ≤` [`MAX_FRICTION`], γ ≥ 0, N > 0; pyramid
+    /// Errors name the field: 1 to [`MAX_CONTACTS`] contacts, at most [`MAX_JOINTS`] joints and
+    /// [`MAX_ACTUATORS`] actuators; contacts within [`MAX_LEVER_ARM`] of the wrench origin; unit
+    /// normals (`| ‖n‖ − 1 | ≤ 1e-6`);
+    /// tangents not parallel to the normal; μ = 0 or [`MIN_FRICTION`] `≤ μ ≤` [`MAX_FRICTION`], γ ≥ 0, N > 0; pyramid
     /// sides in `3..=1024`; a Jacobian with `Σ (3 + soft_j)` rows; an actuation matrix with one row
     /// per joint; activation bounds of matching length with `lower ≤ upper`; every number finite
     /// and within the bounds of [`crate::numbers`] (positions, γ and Jacobian entries as lengths,
@@ -118,8 +144,26 @@ impl Problem {
                 "at least one contact is required",
             ));
         }
+        if contacts.len() > MAX_CONTACTS {
+            return Err(MetricError::invalid(
+                "contacts",
+                format!(
+                    "{} contacts: at most {MAX_CONTACTS} are accepted",
+                    contacts.len()
+                ),
+            ));
+        }
         for (j, c) in contacts.iter().enumerate() {
             Self::check_contact(j, c)?;
+            let lever = (c.position - wrench_origin).norm();
+            if lever > MAX_LEVER_ARM {
+                return Err(MetricError::invalid(
+                    format!("contacts[{j}].position"),
+                    format!(
+                        "is {lever:.3e} m from the wrench origin, more than {MAX_LEVER_ARM:.0e} m: put the origin at the object (its centre of mass)"
+                    ),
+                ));
+            }
         }
         let problem = Problem {
             contacts,
@@ -154,12 +198,12 @@ impl Problem {
                 ));
             }
         }
-        if !(c.friction.is_finite() && (0.0..=MAX_FRICTION).contains(&c.friction)) {
+        let mu = c.friction;
+        if !(mu == 0.0 || (MIN_FRICTION..=MAX_FRICTION).contains(&mu)) {
             return Err(MetricError::invalid(
                 field("friction"),
                 format!(
-                    "must be a number between 0 and {MAX_FRICTION:.0e}, got {}",
-                    c.friction
+                    "must be 0 (frictionless) or a number between {MIN_FRICTION:.0e} and {MAX_FRICTION:.0e}, got {mu}"
                 ),
             ));
         }
@@ -194,10 +238,13 @@ impl Problem {
                 ),
             ));
         }
-        if j.ncols() == 0 {
+        if j.ncols() == 0 || j.ncols() > MAX_JOINTS {
             return Err(MetricError::invalid(
                 "jacobian",
-                "must have at least one joint column",
+                format!(
+                    "must have between 1 and {MAX_JOINTS} joint columns, got {}",
+                    j.ncols()
+                ),
             ));
         }
         if let Some(x) = j
@@ -237,6 +284,12 @@ impl Problem {
             ));
         }
         let n = a.matrix.ncols();
+        if n > MAX_ACTUATORS {
+            return Err(MetricError::invalid(
+                "actuation.matrix",
+                format!("{n} actuators: at most {MAX_ACTUATORS} are accepted"),
+            ));
+        }
         for (name, bound) in [("actuation.lower", &a.lower), ("actuation.upper", &a.upper)] {
             if bound.len() != n {
                 return Err(MetricError::invalid(

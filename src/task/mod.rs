@@ -234,10 +234,14 @@ impl Task {
                 .collect::<Result<_, _>>()?;
             Task { wrenches, frame }
         };
-        if task.wrenches.is_empty() {
+        let most = crate::metric::MAX_TASK_WRENCHES;
+        if task.wrenches.is_empty() || task.wrenches.len() > most {
             return Err(invalid(
                 "wrenches",
-                "at least one wrench is required".into(),
+                format!(
+                    "give between 1 and {most} wrenches, got {}",
+                    task.wrenches.len()
+                ),
             ));
         }
         for (i, w) in task.wrenches.iter().enumerate() {

@@ -8,8 +8,8 @@ use serde::Deserialize;
 /// Standard gravity (m/s²).
 pub const GRAVITY: f64 = 9.81;
 
-/// Largest `count` of a sphere preset.
-const MAX_SPHERE_DIRECTIONS: usize = 100_000;
+/// Largest `count` of a sphere preset: a task's most wrenches.
+const MAX_SPHERE_DIRECTIONS: usize = crate::metric::MAX_TASK_WRENCHES;
 
 /// A preset task, as written in a TOML file (`preset = "support"` and its parameters; read as
 /// the preset's name holding its parameters, `{ support = { mass = 1 } }`).
@@ -264,9 +264,13 @@ fn fibonacci_sphere(n: usize) -> Vec<Vector3<f64>> {
         .collect()
 }
 
+/// Most points of a 6-D sphere preset moved apart by repulsion: its 50 rounds compare every pair,
+/// `50 n²` pair updates (a quarter of a second at 1000 points); more points keep their start.
+const MAX_REPELLED: usize = 1000;
+
 /// `n` unit 6-vectors spread over S⁵: a deterministic start (the Halton sequence mapped to
-/// Gaussians, normalised), then 50 rounds of mutual repulsion (each point moves away from the
-/// others with weights 1/d⁶ and is renormalised).
+/// Gaussians, normalised), then, for at most [`MAX_REPELLED`] points, 50 rounds of mutual
+/// repulsion (each point moves away from the others with weights 1/d⁶ and is renormalised).
 fn spread_6d(n: usize) -> Vec<Vector6<f64>> {
     const PRIMES: [u32; 12] = [2, 3, 5, 7, 11, 13, 17, 19, 23, 29, 31, 37];
     let halton = |mut i: u64, base: u32| {
@@ -292,7 +296,7 @@ fn spread_6d(n: usize) -> Vec<Vector6<f64>> {
             g.normalize()
         })
         .collect();
-    if n <= 2000 {
+    if n <= MAX_REPELLED {
         for _ in 0..50 {
             let moved: Vec<Vector6<f64>> = points
                 .iter()
