@@ -31,4 +31,5 @@ pub mod metric;
 pub mod numbers;
 pub mod object;
 pub mod report;
+pub mod search;
 pub mod task;

@@ -236,9 +236,15 @@ fn info(args: InfoArgs) -> anyhow::Result<()> {
         .collect();
     if args.json {
         let inequalities: Vec<[String; 2]> = model
-            .joint_inequalities
+            .passive
+            .inequalities
             .iter()
-            .map(|&(a, b)| [name(&model.joints[a].name), name(&model.joints[b].name)])
+            .map(|i| {
+                [
+                    name(&model.joints[i.lesser].name),
+                    name(&model.joints[i.greater].name),
+                ]
+            })
             .collect();
         let counts: serde_json::Map<String, Value> = per_digit
             .iter()
@@ -249,7 +255,7 @@ fn info(args: InfoArgs) -> anyhow::Result<()> {
             .iter()
             .map(|(k, v)| (k.clone(), json!(v)))
             .collect();
-        let v = json!({ "joints": joints, "actuators": actuators, "dof": model.nv, "pads": pads, "torque_ranges": torque, "actuators_per_digit": counts, "notes": notes, "joint_inequalities": inequalities, "warnings": warnings });
+        let v = json!({ "joints": joints, "actuators": actuators, "dof": model.nv, "pads": pads, "torque_ranges": torque, "actuators_per_digit": counts, "notes": notes, "joint_inequalities": inequalities, "passive": model.passive.spec(&model), "warnings": warnings });
         println!("{}", serde_json::to_string_pretty(&v)?);
         return Ok(());
     }
@@ -303,12 +309,15 @@ fn info(args: InfoArgs) -> anyhow::Result<()> {
             p["source"].as_str().unwrap_or("")
         );
     }
-    for &(a, b) in &model.joint_inequalities {
-        println!(
-            "  keeps {} <= {}",
-            name(&model.joints[a].name),
-            name(&model.joints[b].name)
-        );
+    let passive = model.passive.spec(&model);
+    for i in &passive.inequalities {
+        println!("  passive: stop {i} (acts where the pose is on it)");
+    }
+    for j in &passive.rigid {
+        println!("  passive: {j} rigid");
+    }
+    if passive.joint_limits {
+        println!("  passive: joints react at their range limits");
     }
     for (k, v) in &model.notes {
         println!("note ({k}): {v}");

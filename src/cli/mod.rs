@@ -5,9 +5,11 @@ mod fit;
 mod forces;
 mod hand;
 mod object;
+mod passive;
 mod reach;
 mod score;
 mod solve;
+pub mod synth;
 
 use clap::{Parser, Subcommand};
 
@@ -21,6 +23,9 @@ pub struct Cli {
 
 #[derive(Debug, Subcommand)]
 enum Command {
+    /// Synthesise grasps: search for the hand's best grasps of an object for a task, ranked by
+    /// the tendon-aware quality Q.
+    Synth(synth::SynthArgs),
     /// Solve a raw metric problem file: the largest wrench along each task wrench, and Q.
     Solve(solve::SolveArgs),
     /// Score a posed grasp: its contacts and Q over a task.
@@ -43,6 +48,7 @@ pub fn run(cli: Cli) -> anyhow::Result<()> {
     let command_line: Vec<String> = std::env::args().skip(1).collect();
     let _doing = doing::doing(format!("running `tendongrasp {}`", command_line.join(" ")));
     match cli.command {
+        Command::Synth(args) => synth::run(args),
         Command::Solve(args) => solve::run(args),
         Command::Object(command) => object::run(command),
         Command::Hand(command) => hand::run(command),

@@ -4,6 +4,7 @@
 //! actuators needs no 20,000² table).
 
 use std::collections::HashSet;
+use tendongrasp::hand::digits::branch_names;
 use tendongrasp::hand::{constant_moment, HandModel, HandState};
 
 /// The digits of each actuator and the torque range of each degree of freedom.
@@ -67,28 +68,16 @@ impl Reach {
     }
 }
 
-/// Each joint's digit: the child of the nearest branching ancestor of its body (a body with
-/// several child bodies), by name; `(base chain)` above the first branch. One pass over the
-/// bodies in tree order (every parent before its children).
+/// Each joint's digit: the chain its body hangs on ([`branch_names`]), `(base chain)` above
+/// the first branch.
 fn joint_digits(model: &HandModel) -> Vec<String> {
-    let mut children = vec![0usize; model.bodies.len()];
-    for body in &model.bodies {
-        if let Some(p) = body.parent {
-            children[p] += 1;
-        }
-    }
-    let mut digit: Vec<Option<usize>> = vec![None; model.bodies.len()];
-    for (b, body) in model.bodies.iter().enumerate() {
-        if let Some(p) = body.parent {
-            digit[b] = if children[p] > 1 { Some(b) } else { digit[p] };
-        }
-    }
+    let names = branch_names(model);
     model
         .joints
         .iter()
         .map(|j| {
-            digit[j.body]
-                .and_then(|b| model.bodies[b].name.clone())
+            names[j.body]
+                .clone()
                 .unwrap_or_else(|| "(base chain)".into())
         })
         .collect()

@@ -1,23 +1,31 @@
 //! Pads: named contact regions on link surfaces, each a point with an outward normal on a body.
 //!
-//! Found, in this order of preference:
-//! 1. MJCF sites whose names end in `_pad` or `_side` (the site's z axis is the outward normal);
-//! 2. a sidecar file next to the model, `NAME.pads.json` for `NAME.xml`:
-//!    `{"pads": [{"name": "ff_distal_pad", "body": "rh_ffdistal", "position": [x, y, z],
-//!    "normal": [x, y, z]}]}`, position and normal in the body's frame;
-//! 3. derived from the collision geometry: every body with a hinge of its own and a collision
-//!    geom (capsule, cylinder, sphere, box or mesh) gets one pad, `BODY_pad`, on its largest
-//!    such geom (by bounding volume), on the side its point moves to when the body's last hinge
-//!    turns positively (for a flexion joint, the palmar side): with the hinge axis `u` through
-//!    `a` and the geom's centre `c` (a mesh's vertex centroid), the direction
-//!    `d = u × (c − a)`; the pad is the geom's surface point along `d` from `c` (taken
-//!    perpendicular to a capsule's or cylinder's axis; the centre of the box face facing `d`;
-//!    where a ray from a mesh's centroid leaves it), its normal that surface's outward normal.
+//! A sidecar file next to the model, `NAME.pads.json` for `NAME.xml`, always wins:
+//! `{"pads": [{"name": "ff_distal_pad", "body": "rh_ffdistal", "position": [x, y, z],
+//! "normal": [x, y, z]}]}`, position and normal in the body's frame; its pads are the model's.
+//! Without one, the pads are
+//! 1. MJCF sites whose names end in `_pad`, and those ending in `_side` on the bodies of a digit
+//!    ([`crate::hand::digits`]) with a joint of their own that no spatial tendon routes through
+//!    (MyoHand's `*_side` sites are tendon wrapping sides on bones, not contact regions); the
+//!    site's z axis is the outward normal;
+//! 2. derived from the collision geometry for each body of a digit, and for the palm (the body
+//!    the digits branch from, when it has a joint of its own), that has no site pad: one pad,
+//!    `BODY_pad`, on the body's largest collision geom (by bounding volume), on the side its
+//!    point moves to when the body flexes (the palmar side): with the flexion axis `u` through
+//!    `a` (the widest-ranged hinge at or above the body, turned towards the side its range
+//!    mostly lies on, see [`flexion_axis`]) and the geom's
+//!    centre `c` (a mesh's vertex centroid), the direction `d = u × (c − a)`; the pad is the
+//!    geom's surface point along `d` from `c` (taken perpendicular to a capsule's or
+//!    cylinder's axis; the centre of the box face facing `d`; where a ray from a mesh's
+//!    centroid leaves it), its normal that surface's outward normal. The palm's pad faces the
+//!    mean of the digits' pad normals at the reference pose.
 
-use super::model::{GeomShape, HandModel, JointKind};
+use super::digits::{body_digits, digits};
+use super::kinematics::HandState;
+use super::model::{GeomShape, HandModel, JointKind, PathElement};
 use super::HandError;
 use crate::object::ObjectShape;
-use nalgebra::Vector3;
+use nalgebra::{Isometry3, Point3, Vector3};
 use serde::Deserialize;
 use std::path::Path;
 
@@ -62,59 +70,134 @@ struct SidecarPad {
     normal: [f64; 3],
 }
 
-/// The pads of a model loaded from `path` (see the module's documentation for the order).
+/// The pads of a model loaded from `path` (see the module's documentation for the rules).
 pub fn find_pads(model: &HandModel, path: &Path) -> Result<Vec<Pad>, HandError> {
-    let from_sites: Vec<Pad> = model
-        .sites
-        .iter()
-        .filter_map(|s| {
-            let name = s.name.as_ref()?;
-            (name.ends_with("_pad") || name.ends_with("_side")).then(|| Pad {
-                name: name.clone(),
-                body: s.body,
-                position: s.pos,
-                normal: s.quat * Vector3::z(),
-                source: PadSource::Site,
-            })
-        })
-        .collect();
-    if !from_sites.is_empty() {
-        return Ok(from_sites);
-    }
     let sidecar = path.with_extension("pads.json");
     if sidecar.is_file() {
         return read_sidecar(model, &sidecar);
     }
-    Ok(derive_pads(model))
+    let digits = digits(model);
+    let digit_of = body_digits(model, &digits);
+    let routing = tendon_sites(model);
+    let mut pads: Vec<Pad> = model
+        .sites
+        .iter()
+        .enumerate()
+        .filter_map(|(s, site)| {
+            let name = site.name.as_ref()?;
+            let moving = !model.bodies[site.body].joints.is_empty();
+            let side =
+                name.ends_with("_side") && digit_of[site.body].is_some() && moving && !routing[s];
+            (name.ends_with("_pad") || side).then(|| Pad {
+                name: name.clone(),
+                body: site.body,
+                position: site.pos,
+                normal: site.quat * Vector3::z(),
+                source: PadSource::Site,
+            })
+        })
+        .collect();
+    let palm = digits
+        .first()
+        .and_then(|d| model.bodies[d.bodies[0]].parent)
+        .filter(|&p| p != 0 && !model.bodies[p].joints.is_empty());
+    let padded: Vec<usize> = pads.iter().map(|p| p.body).collect();
+    let flexing = |b: usize| {
+        move |c: &Vector3<f64>| {
+            let (u, a) = flexion_axis(model, b)?;
+            u.cross(&(c - a)).try_normalize(1e-9)
+        }
+    };
+    let derived: Vec<Pad> = (0..model.bodies.len())
+        .filter(|&b| digit_of[b].is_some() && !padded.contains(&b))
+        .filter_map(|b| derive_pad(model, b, flexing(b)))
+        .collect();
+    pads.extend(derived);
+    if let Some(palm) = palm.filter(|p| !padded.contains(p)) {
+        // The palm faces where the digits' pads face at the reference pose.
+        let reference = HandState::new(model);
+        let to_palm = reference.body_quat[palm].inverse();
+        let facing: Vector3<f64> = pads
+            .iter()
+            .filter(|p| digit_of[p.body].is_some())
+            .map(|p| to_palm * (reference.body_quat[p.body] * p.normal))
+            .sum();
+        pads.extend(derive_pad(model, palm, |_| facing.try_normalize(1e-9)));
+    }
+    Ok(pads)
+}
+
+/// Which sites a spatial tendon routes through (path sites and wrapping side sites).
+fn tendon_sites(model: &HandModel) -> Vec<bool> {
+    let mut used = vec![false; model.sites.len()];
+    for element in model.spatial_tendons.iter().flat_map(|t| &t.path) {
+        match *element {
+            PathElement::Site(s) | PathElement::Wrap { side: Some(s), .. } => used[s] = true,
+            _ => {}
+        }
+    }
+    used
+}
+
+/// The flexion axis and its anchor, in `body`'s frame at the reference pose: of the nearest
+/// body at or above `body` with hinges, the hinge with the widest range (flexion moves further
+/// than ab/adduction; an unlimited hinge counts as a full turn), its axis turned to the side
+/// the range mostly lies on (`sign(lo + hi)`, `+` for a symmetric range), so that a positive
+/// turn about it flexes.
+fn flexion_axis(model: &HandModel, body: usize) -> Option<(Vector3<f64>, Vector3<f64>)> {
+    // `to_body` maps the current body's frame into `body`'s.
+    let mut to_body = Isometry3::identity();
+    let mut b = body;
+    loop {
+        let extent =
+            |j: &super::model::Joint| j.range.map_or(std::f64::consts::TAU, |[lo, hi]| hi - lo);
+        let hinge = model.bodies[b]
+            .joints
+            .iter()
+            .map(|&j| &model.joints[j])
+            .filter(|j| j.kind == JointKind::Hinge)
+            .max_by(|x, y| extent(x).total_cmp(&extent(y)));
+        if let Some(h) = hinge {
+            let sense = match h.range {
+                Some([lo, hi]) if lo + hi < 0.0 => -1.0,
+                _ => 1.0,
+            };
+            return Some((
+                to_body.rotation * h.axis * sense,
+                (to_body * Point3::from(h.pos)).coords,
+            ));
+        }
+        let frame = &model.bodies[b];
+        to_body *= Isometry3::from_parts(frame.pos.into(), frame.quat).inverse();
+        b = frame.parent?;
+    }
 }
 
 fn read_sidecar(model: &HandModel, path: &Path) -> Result<Vec<Pad>, HandError> {
-    let name = path.display().to_string();
-    let text =
-        crate::format::read_text(path, crate::format::MAX_PROBLEM_FILE_BYTES, "a pads file")?;
-    let file: SidecarFile = serde_json::from_str(&text).map_err(|e| HandError::Xml {
-        path: name.clone(),
-        message: format!("not a pads file: {e}"),
-    })?;
+    let file: SidecarFile = super::read_sidecar(path)?;
+    let error = |k: usize, message: String| HandError::Sidecar {
+        path: path.display().to_string(),
+        message: format!("pads[{k}]: {message}"),
+    };
     file.pads
         .into_iter()
-        .map(|p| {
-            let body = model.body(&p.body).ok_or_else(|| HandError::Xml {
-                path: name.clone(),
-                message: format!("pad `{}`: unknown body `{}`", p.name, p.body),
-            })?;
+        .enumerate()
+        .map(|(k, p)| {
+            let body = model
+                .body(&p.body)
+                .ok_or_else(|| error(k, format!("pad `{}`: unknown body `{}`", p.name, p.body)))?;
             let normal = Vector3::from(p.normal);
             let valid = normal.iter().all(|x| x.is_finite())
                 && (normal.norm() - 1.0).abs() <= 1e-6
                 && p.position.iter().all(|x| x.is_finite());
             if !valid {
-                return Err(HandError::Xml {
-                    path: name.clone(),
-                    message: format!(
+                return Err(error(
+                    k,
+                    format!(
                         "pad `{}`: position must be finite and normal a unit vector",
                         p.name
                     ),
-                });
+                ));
             }
             Ok(Pad {
                 name: p.name,
@@ -149,83 +232,69 @@ fn volume(shape: &GeomShape) -> Option<f64> {
     })
 }
 
-fn derive_pads(model: &HandModel) -> Vec<Pad> {
-    let mut pads = Vec::new();
-    for (b, body) in model.bodies.iter().enumerate() {
-        let Some(hinge) = body
-            .joints
-            .iter()
-            .rev()
-            .map(|&j| &model.joints[j])
-            .find(|j| j.kind == JointKind::Hinge)
-        else {
-            continue;
-        };
-        let Some(geom) = model
-            .geoms
-            .iter()
-            .filter(|g| g.body == b && g.collision)
-            .filter_map(|g| volume(&g.shape).map(|v| (g, v)))
-            .max_by(|x, y| x.1.total_cmp(&y.1))
-            .map(|(g, _)| g)
-        else {
-            continue;
-        };
-        let centroid = match &geom.shape {
-            GeomShape::Mesh(mesh) => {
-                let sum = mesh
-                    .vertices
-                    .iter()
-                    .fold(Vector3::zeros(), |s, v| s + v.coords);
-                sum / mesh.vertices.len().max(1) as f64
-            }
-            _ => Vector3::zeros(),
-        };
-        let c = geom.pos + geom.quat * centroid;
-        let Some(d) = hinge.axis.cross(&(c - hinge.pos)).try_normalize(1e-9) else {
-            continue;
-        };
-        let axis = geom.quat * Vector3::z();
-        let (position, normal) = match &geom.shape {
-            GeomShape::Sphere { radius } => (c + d * *radius, d),
-            GeomShape::Capsule { radius, .. } | GeomShape::Cylinder { radius, .. } => {
-                let Some(n) = (d - axis * axis.dot(&d)).try_normalize(1e-9) else {
-                    continue;
-                };
-                (c + n * *radius, n)
-            }
-            GeomShape::Box { half_extents } => {
-                let local = geom.quat.inverse() * d;
-                let k = local.iamax();
-                let n = geom.quat * (Vector3::ith(k, 1.0) * local[k].signum());
-                (c + n * half_extents[k], n)
-            }
-            GeomShape::Mesh(mesh) => {
-                // The ray from the centroid along d, in the mesh's frame.
-                let Ok(shape) = ObjectShape::new((**mesh).clone(), false) else {
-                    continue;
-                };
-                let start = nalgebra::Point3::from(centroid);
-                let Some(hit) = shape.cast_ray(&start, &(geom.quat.inverse() * d), 1.0) else {
-                    continue;
-                };
-                (
-                    geom.pos + geom.quat * hit.point.coords,
-                    geom.quat * hit.normal,
-                )
-            }
-            _ => continue,
-        };
-        pads.push(Pad {
-            name: format!(
-                "{}_pad",
-                body.name.clone().unwrap_or_else(|| format!("body{b}"))
-            ),
-            body: b,
-            position,
-            normal,
-            source: PadSource::Derived,
-        });
-    }
-    pads
+/// The derived pad of body `b` (see the module's documentation): on its largest collision
+/// geom, facing `direction(c)` (a unit vector in the body's frame, given the geom's centre
+/// `c`).
+fn derive_pad(
+    model: &HandModel,
+    b: usize,
+    direction: impl FnOnce(&Vector3<f64>) -> Option<Vector3<f64>>,
+) -> Option<Pad> {
+    let geom = model
+        .geoms
+        .iter()
+        .filter(|g| g.body == b && g.collision)
+        .filter_map(|g| volume(&g.shape).map(|v| (g, v)))
+        .max_by(|x, y| x.1.total_cmp(&y.1))
+        .map(|(g, _)| g)?;
+    let centroid = match &geom.shape {
+        GeomShape::Mesh(mesh) => {
+            let sum = mesh
+                .vertices
+                .iter()
+                .fold(Vector3::zeros(), |s, v| s + v.coords);
+            sum / mesh.vertices.len().max(1) as f64
+        }
+        _ => Vector3::zeros(),
+    };
+    let c = geom.pos + geom.quat * centroid;
+    let d = direction(&c)?;
+    let axis = geom.quat * Vector3::z();
+    let (position, normal) = match &geom.shape {
+        GeomShape::Sphere { radius } => (c + d * *radius, d),
+        GeomShape::Capsule { radius, .. } | GeomShape::Cylinder { radius, .. } => {
+            let n = (d - axis * axis.dot(&d)).try_normalize(1e-9)?;
+            (c + n * *radius, n)
+        }
+        GeomShape::Box { half_extents } => {
+            let local = geom.quat.inverse() * d;
+            let k = local.iamax();
+            let n = geom.quat * (Vector3::ith(k, 1.0) * local[k].signum());
+            (c + n * half_extents[k], n)
+        }
+        GeomShape::Mesh(mesh) => {
+            // The ray from the centroid along d, in the mesh's frame.
+            let shape = ObjectShape::new((**mesh).clone(), false).ok()?;
+            let start = nalgebra::Point3::from(centroid);
+            let hit = shape.cast_ray(&start, &(geom.quat.inverse() * d), 1.0)?;
+            (
+                geom.pos + geom.quat * hit.point.coords,
+                geom.quat * hit.normal,
+            )
+        }
+        _ => return None,
+    };
+    Some(Pad {
+        name: format!(
+            "{}_pad",
+            model.bodies[b]
+                .name
+                .clone()
+                .unwrap_or_else(|| format!("body{b}"))
+        ),
+        body: b,
+        position,
+        normal,
+        source: PadSource::Derived,
+    })
 }

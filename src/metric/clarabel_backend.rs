@@ -49,6 +49,15 @@ pub struct ClarabelSolver {
 /// gap), so that the check rejects what is wrong, not what is merely less precise.
 const OPTIMUM_TOLERANCE: f64 = 1e-4;
 
+/// The largest finite magnitude of an activation's bounds (0 for a column free both ways, whose
+/// reaction is then measured in units of its matrix column).
+fn bound_scale(lower: f64, upper: f64) -> f64 {
+    [lower, upper]
+        .iter()
+        .filter(|x| x.is_finite())
+        .fold(0.0, |m: f64, x| m.max(x.abs()))
+}
+
 /// The force scale of a problem: for a hand, the median over the actuators of the largest
 /// joint torque each produces divided by the largest lever arm (a force the joints can resist;
 /// the median, so that one actuator a billion times stronger than the others does not shrink
@@ -65,7 +74,7 @@ pub fn force_scale(problem: &Problem) -> f64 {
             let a = &t.actuation;
             let lever = t.jacobian.amax();
             let mut forces: Vec<f64> = (0..a.matrix.ncols())
-                .map(|k| a.matrix.column(k).amax() * a.lower[k].abs().max(a.upper[k].abs()))
+                .map(|k| a.matrix.column(k).amax() * bound_scale(a.lower[k], a.upper[k]))
                 .filter(|f| *f > 0.0)
                 .map(|f| f / lever)
                 .collect();
@@ -201,8 +210,12 @@ impl ClarabelSolver {
             let act = &t.actuation;
             for (i, c) in activation_scales.iter().enumerate() {
                 let col = layout.activation_offset + i;
-                rows.push(&[(col, 1.0)], act.upper[i] / c);
-                rows.push(&[(col, -1.0)], -act.lower[i] / c);
+                if act.upper[i].is_finite() {
+                    rows.push(&[(col, 1.0)], act.upper[i] / c);
+                }
+                if act.lower[i].is_finite() {
+                    rows.push(&[(col, -1.0)], -act.lower[i] / c);
+                }
             }
         }
         let nonneg_rows = rows.b.len() - zero_rows;

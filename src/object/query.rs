@@ -5,6 +5,7 @@ use super::mesh::TriangleMesh;
 use nalgebra::{Isometry3, Point3, Vector3};
 use parry3d_f64::query::{PointQueryWithLocation, Ray, RayCast};
 use parry3d_f64::shape::{Ball, Capsule, ConvexPolyhedron, Cuboid, Shape, TriMesh, TriMeshFlags};
+use std::sync::Arc;
 
 /// A point on the object's surface with the outward normal of the triangle it lies on (face
 /// normals, not interpolated: contact normals then agree with the faces the hand touches).
@@ -41,21 +42,113 @@ pub enum Collider {
         /// Half extents along x, y, z (m).
         half_extents: Vector3<f64>,
     },
-    /// The convex hull of points.
+    /// The convex hull of points ([`Collider::convex_hull`]).
     ConvexHull {
         /// The points (m).
         points: Vec<Point3<f64>>,
+        /// Their hull, computed once (`None` for degenerate points).
+        hull: Option<Arc<ConvexPolyhedron>>,
+        /// The points its penetration is measured at: the hull's vertices, at most
+        /// [`MAX_HULL_CORE_POINTS`] of them chosen by farthest-point selection.
+        core: Arc<Vec<Point3<f64>>>,
+        /// A sphere that holds the points: the centre of their bounding box and the radius.
+        sphere: (Point3<f64>, f64),
     },
+}
+
+impl PartialEq for Collider {
+    /// The same kind and numbers (a hull is its points').
+    fn eq(&self, other: &Self) -> bool {
+        match (self, other) {
+            (Collider::Sphere { radius: a }, Collider::Sphere { radius: b }) => a == b,
+            (
+                Collider::Capsule {
+                    half_length: a,
+                    radius: r,
+                },
+                Collider::Capsule {
+                    half_length: b,
+                    radius: s,
+                },
+            ) => a == b && r == s,
+            (Collider::Box { half_extents: a }, Collider::Box { half_extents: b }) => a == b,
+            (Collider::ConvexHull { points: a, .. }, Collider::ConvexHull { points: b, .. }) => {
+                a == b
+            }
+            _ => false,
+        }
+    }
+}
+
+/// The most points a hull's penetration is measured at.
+pub const MAX_HULL_CORE_POINTS: usize = 64;
+
+/// Up to `count` of `points` spread over them: farthest-point selection from the point farthest
+/// from their centroid (each next one the farthest from those chosen).
+fn spread_subset(points: &[Point3<f64>], count: usize) -> Vec<Point3<f64>> {
+    if points.len() <= count {
+        return points.to_vec();
+    }
+    let centroid = points.iter().map(|p| p.coords).sum::<Vector3<f64>>() / points.len() as f64;
+    let first = (0..points.len())
+        .max_by(|&a, &b| {
+            (points[a].coords - centroid)
+                .norm()
+                .total_cmp(&(points[b].coords - centroid).norm())
+        })
+        .unwrap_or(0);
+    let mut nearest: Vec<f64> = points.iter().map(|p| (p - points[first]).norm()).collect();
+    let mut chosen = vec![points[first]];
+    while chosen.len() < count {
+        let next = (0..points.len())
+            .max_by(|&a, &b| nearest[a].total_cmp(&nearest[b]))
+            .unwrap_or(0);
+        chosen.push(points[next]);
+        for (d, p) in nearest.iter_mut().zip(points) {
+            *d = d.min((p - points[next]).norm());
+        }
+    }
+    chosen
 }
 
 /// Query points farther than this from an object's bounding box centre (m) are moved towards
 /// it onto a sphere of this radius before parry sees them: parry squares distances, which
 /// overflow for points beyond ~1e154 m. Objects are at most a few thousand kilometres across
-/// ([`super::MAX_COORDINATE`]), so the nearest face seen from there is the nearest face seen
-/// from the point itself to within that sphere's angular resolution.
+/// ([`crate::numbers::MAX_LENGTH`]), so the nearest face seen from there is the nearest face
+/// seen from the point itself to within that sphere's angular resolution.
 const FAR: f64 = 1e9;
 
 impl Collider {
+    /// The convex hull of `points`, computed once here, with the points its penetration is
+    /// measured at.
+    pub fn convex_hull(points: Vec<Point3<f64>>) -> Collider {
+        let hull = ConvexPolyhedron::from_convex_hull(&points).map(Arc::new);
+        let vertices = hull.as_ref().map_or(&points[..], |h| h.points());
+        let core = Arc::new(spread_subset(vertices, MAX_HULL_CORE_POINTS));
+        let (lo, hi) = points.iter().fold(
+            (
+                Vector3::repeat(f64::INFINITY),
+                Vector3::repeat(f64::NEG_INFINITY),
+            ),
+            |(lo, hi), p| (lo.inf(&p.coords), hi.sup(&p.coords)),
+        );
+        let centre = Point3::from(if points.is_empty() {
+            Vector3::zeros()
+        } else {
+            (lo + hi) / 2.0
+        });
+        let radius = points
+            .iter()
+            .map(|p| (p - centre).norm())
+            .fold(0.0, f64::max);
+        Collider::ConvexHull {
+            points,
+            hull,
+            core,
+            sphere: (centre, radius),
+        }
+    }
+
     /// Whether every size and point is a finite number (a collider that is not is never
     /// handed to parry).
     fn is_finite(&self) -> bool {
@@ -66,42 +159,62 @@ impl Collider {
                 radius,
             } => half_length.is_finite() && radius.is_finite(),
             Collider::Box { half_extents } => half_extents.iter().all(|x| x.is_finite()),
-            Collider::ConvexHull { points } => {
+            Collider::ConvexHull { points, .. } => {
                 points.iter().all(|p| p.iter().all(|x| x.is_finite()))
             }
         }
     }
 
-    fn shape(&self) -> Option<Box<dyn Shape>> {
+    /// Calls `f` with the collider as a parry shape (`None` for a degenerate hull, and for a
+    /// collider that is not a number).
+    fn with_shape<R>(&self, f: impl FnOnce(&dyn Shape) -> R) -> Option<R> {
         if !self.is_finite() {
             return None;
         }
         Some(match self {
-            Collider::Sphere { radius } => Box::new(Ball::new(*radius)),
+            Collider::Sphere { radius } => f(&Ball::new(*radius)),
             Collider::Capsule {
                 half_length,
                 radius,
-            } => Box::new(Capsule::new_z(*half_length, *radius)),
-            Collider::Box { half_extents } => Box::new(Cuboid::new(*half_extents)),
-            Collider::ConvexHull { points } => {
-                Box::new(ConvexPolyhedron::from_convex_hull(points)?)
-            }
+            } => f(&Capsule::new_z(*half_length, *radius)),
+            Collider::Box { half_extents } => f(&Cuboid::new(*half_extents)),
+            Collider::ConvexHull { hull, .. } => f(hull.as_deref()?),
         })
     }
 
-    /// The radius of a sphere about the collider's origin that holds it.
-    fn bounding_radius(&self) -> f64 {
+    /// A sphere that holds the collider: its centre (collider frame) and radius.
+    fn bounding_sphere(&self) -> (Point3<f64>, f64) {
         match self {
-            Collider::Sphere { radius } => *radius,
+            Collider::Sphere { radius } => (Point3::origin(), *radius),
             Collider::Capsule {
                 half_length,
                 radius,
-            } => half_length + radius,
-            Collider::Box { half_extents } => half_extents.norm(),
-            Collider::ConvexHull { points } => {
-                points.iter().map(|p| p.coords.norm()).fold(0.0, f64::max)
-            }
+            } => (Point3::origin(), half_length + radius),
+            Collider::Box { half_extents } => (Point3::origin(), half_extents.norm()),
+            Collider::ConvexHull { sphere, .. } => *sphere,
         }
+    }
+
+    /// How deep two colliders at their poses (each collider frame → a common frame) overlap
+    /// (m, 0 when apart): parry's contact depth, after a bounding-sphere test.
+    pub fn overlap(
+        &self,
+        pose: &Isometry3<f64>,
+        other: &Collider,
+        other_pose: &Isometry3<f64>,
+    ) -> f64 {
+        let ((a, ra), (b, rb)) = (self.bounding_sphere(), other.bounding_sphere());
+        // Also apart for poses that are not numbers.
+        let gap = (pose * a - other_pose * b).norm() - (ra + rb);
+        if gap > 0.0 || gap.is_nan() {
+            return 0.0;
+        }
+        self.with_shape(|a| {
+            other.with_shape(|b| parry3d_f64::query::contact(pose, a, other_pose, b, 0.0))
+        })
+        .flatten()
+        .and_then(|c| c.ok().flatten())
+        .map_or(0.0, |c| (-c.dist).max(0.0))
     }
 
     /// Points of the collider's core and the radius around them (see
@@ -135,7 +248,7 @@ impl Collider {
                 }
                 (points, 0.0)
             }
-            Collider::ConvexHull { points } => (points.clone(), 0.0),
+            Collider::ConvexHull { core, .. } => (core.to_vec(), 0.0),
         }
     }
 }
@@ -296,16 +409,18 @@ impl ObjectShape {
         if clearance > prediction || prediction.is_nan() {
             return None;
         }
-        let shape = collider.shape()?;
-        let found = parry3d_f64::query::contact(
-            pose,
-            shape.as_ref(),
-            &Isometry3::identity(),
-            &self.trimesh,
-            prediction,
-        )
-        .ok()
-        .flatten();
+        let found = collider
+            .with_shape(|shape| {
+                parry3d_f64::query::contact(
+                    pose,
+                    shape,
+                    &Isometry3::identity(),
+                    &self.trimesh,
+                    prediction,
+                )
+            })?
+            .ok()
+            .flatten();
         let depth = if self.watertight {
             self.penetration(collider, pose)
         } else {
@@ -329,9 +444,9 @@ impl ObjectShape {
     }
 
     /// A lower bound of the gap between a collider at `pose` and the object: the distance from
-    /// the collider's origin to the object's bounding box, less the collider's bounding radius
-    /// (≤ 0 when they may touch).
-    /// A pose or collider that is not a number is infinitely far.
+    /// the centre of the collider's bounding sphere to the object's bounding box, less the
+    /// sphere's radius (≤ 0 when they may touch). A pose or collider that is not a number is
+    /// infinitely far.
     fn box_clearance(&self, collider: &Collider, pose: &Isometry3<f64>) -> f64 {
         let finite = pose.translation.vector.iter().all(|x| x.is_finite())
             && pose.rotation.coords.iter().all(|x| x.is_finite())
@@ -340,11 +455,12 @@ impl ObjectShape {
             return f64::INFINITY;
         }
         let [lo, hi] = self.bounds;
-        let c = pose.translation.vector;
+        let (centre, radius) = collider.bounding_sphere();
+        let c = (pose * centre).coords;
         let outside = c.zip_zip_map(&lo.coords, &hi.coords, |c, l, h| {
             (l - c).max(c - h).max(0.0)
         });
-        outside.norm() - collider.bounding_radius()
+        outside.norm() - radius
     }
 
     /// How deep a collider at `pose` (collider frame → object frame) penetrates the object
@@ -352,7 +468,7 @@ impl ObjectShape {
     ///
     /// On a watertight object the collider is a core with a radius (a sphere: its centre and
     /// radius; a capsule: its segment, sampled at 9 points, and radius; a box: the 26
-    /// corners, edge midpoints and face centres; a convex hull: its points; radius 0),
+    /// corners, edge midpoints and face centres; a convex hull: up to 64 of its vertices, spread over it; radius 0),
     /// and the depth is `max_core (r − signed_distance(x))`: exact for spheres, sampled for the
     /// others. On an open mesh, which has no inside, it is parry's two-sided contact depth with
     /// the triangles.
@@ -361,19 +477,18 @@ impl ObjectShape {
             return 0.0;
         }
         if !self.watertight {
-            let Some(shape) = collider.shape() else {
-                return 0.0;
-            };
-            return parry3d_f64::query::contact(
-                pose,
-                shape.as_ref(),
-                &Isometry3::identity(),
-                &self.trimesh,
-                0.0,
-            )
-            .ok()
-            .flatten()
-            .map_or(0.0, |c| (-c.dist).max(0.0));
+            return collider
+                .with_shape(|shape| {
+                    parry3d_f64::query::contact(
+                        pose,
+                        shape,
+                        &Isometry3::identity(),
+                        &self.trimesh,
+                        0.0,
+                    )
+                })
+                .and_then(|c| c.ok().flatten())
+                .map_or(0.0, |c| (-c.dist).max(0.0));
         }
         self.deepest_point(collider, pose)
             .map_or(0.0, |d| d.depth.max(0.0))
@@ -382,22 +497,34 @@ impl ObjectShape {
     /// The collider's deepest point relative to a watertight object's surface (`None` on an
     /// open mesh): over the collider's core points `x` (see [`ObjectShape::penetration`]),
     /// the one with the largest `r − signed_distance(x)`. Its depth is negative when the
-    /// collider is clear of the object (the clearance; for a collider far from the object's
-    /// bounding box, a lower bound of it, with the collider's origin as the point and no
-    /// normal). The depth's gradient with respect to
+    /// collider is clear of the object (the clearance; for a collider whose bounding sphere
+    /// (radius `ρ`) has its centre outside the object farther than `ρ`, the lower bound
+    /// `distance − ρ`, with the sphere's centre as the point). The depth's
+    /// gradient with respect to
     /// the core point is `−n`, `n` the outward normal of the nearest face.
     pub fn deepest_point(&self, collider: &Collider, pose: &Isometry3<f64>) -> Option<Deepest> {
         if !self.watertight {
             return None;
         }
         // Far from the object's bounding box: clear, without querying the mesh.
-        let centre = Point3::from(pose.translation.vector);
+        let (sphere_centre, reach) = collider.bounding_sphere();
+        let centre = pose * sphere_centre;
         let clearance = self.box_clearance(collider, pose);
         if clearance > 0.0 {
             return Some(Deepest {
                 core_point: centre,
                 depth: -clearance,
                 normal: Vector3::zeros(),
+            });
+        }
+        // The bounding sphere's centre outside the object and farther from it than the radius:
+        // clear, by one query instead of one per core point.
+        let (surface, inside) = self.project(&centre);
+        if !inside && surface.distance > reach {
+            return Some(Deepest {
+                core_point: centre,
+                depth: reach - surface.distance,
+                normal: surface.normal,
             });
         }
         let (core, radius) = collider.core();

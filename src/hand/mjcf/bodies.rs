@@ -237,10 +237,18 @@ impl<'t> Builder<'t> {
             check_positive(x, Quantity::Length)
                 .map_err(|m| node.error(format!("a {kind} geom's size {} ({what}): {m}", k + 1)))
         };
-        let flag = |name: &str| -> Result<f64, HandError> {
-            Ok(r.first(name, Quantity::Factor)?.unwrap_or(1.0))
+        // MuJoCo's collision bits: integers from 0 to 2³² − 1.
+        let flag = |name: &str| -> Result<u32, HandError> {
+            let x = r.first(name, Quantity::Force)?.unwrap_or(1.0);
+            if x < 0.0 || x.fract() != 0.0 || x > f64::from(u32::MAX) {
+                return Err(node.error(format!(
+                    "{name} must be a whole number of collision bits ≥ 0, got {x}"
+                )));
+            }
+            Ok(x as u32)
         };
-        let collision = flag("contype")? != 0.0 || flag("conaffinity")? != 0.0;
+        let (contype, conaffinity) = (flag("contype")?, flag("conaffinity")?);
+        let collision = contype != 0 || conaffinity != 0;
         let mesh_name = r.get("mesh").map(str::to_string);
         let shape = match kind.as_str() {
             "sphere" => GeomShape::Sphere {
@@ -301,6 +309,8 @@ impl<'t> Builder<'t> {
             pos,
             quat,
             collision,
+            contype,
+            conaffinity,
         })
     }
 }

@@ -157,9 +157,10 @@ fn build(path: &Path, tree: &Tree) -> Result<HandModel, HandError> {
             builder.actuator(a)?;
         }
     }
+    builder.contact_exclusions(&top)?;
     builder.notes(&top)?;
     let mut model = builder.model;
-    model.pads = super::find_pads(&model, path)?;
+    super::finish_model(&mut model, path)?;
     Ok(model)
 }
 
@@ -177,7 +178,7 @@ impl<'t> Builder<'t> {
         })
     }
 
-    /// `<custom><text name data>` notes, and the joint inequalities one of them may state.
+    /// `<custom><text name data>` notes, and the joint inequalities one of them may declare.
     fn notes(&mut self, top: &[&Node]) -> Result<(), HandError> {
         for node in top.iter().filter(|n| n.tag == "custom") {
             for t in self.tree.children(node).filter(|c| c.tag == "text") {
@@ -185,21 +186,33 @@ impl<'t> Builder<'t> {
                     .attribute("name")
                     .ok_or_else(|| t.error("needs a `name`"))?;
                 let data = t.attribute("data").unwrap_or_default();
-                if name == super::inequalities::NOTE {
-                    self.model.joint_inequalities =
-                        super::inequalities::parse(&self.model, data)
-                            .map_err(|m| t.error(format!("joint_inequalities: {m}")))?;
+                if name == super::passive::INEQUALITY_NOTE {
+                    let declared = super::passive::parse_inequality_note(&self.model, data)
+                        .map_err(|m| t.error(format!("joint_inequalities: {m}")))?;
+                    self.model.passive.inequalities.extend(declared);
                 }
                 self.model.notes.push((name.to_string(), data.to_string()));
             }
         }
-        if !self
-            .model
-            .notes
-            .iter()
-            .any(|(n, _)| n == super::inequalities::NOTE)
-        {
-            self.model.joint_inequalities = super::inequalities::from_couplings(&self.model);
+        Ok(())
+    }
+
+    /// `<contact><exclude body1 body2>`: body pairs whose geoms never collide.
+    fn contact_exclusions(&mut self, top: &[&Node]) -> Result<(), HandError> {
+        for node in top.iter().filter(|n| n.tag == "contact") {
+            for e in self.tree.children(node).filter(|c| c.tag == "exclude") {
+                let body = |attr: &str| {
+                    let name = e
+                        .attribute(attr)
+                        .ok_or_else(|| e.error(format!("needs `{attr}`")))?;
+                    self.names
+                        .bodies
+                        .get(name)
+                        .ok_or_else(|| e.error(format!("{attr}: unknown body `{name}`")))
+                };
+                let pair = [body("body1")?, body("body2")?];
+                self.model.contact_exclusions.push(pair);
+            }
         }
         Ok(())
     }

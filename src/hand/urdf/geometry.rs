@@ -77,6 +77,8 @@ pub(super) fn add_geoms(
             pos,
             quat,
             collision,
+            contype: u32::from(collision),
+            conaffinity: u32::from(collision),
         });
     }
     Ok(())

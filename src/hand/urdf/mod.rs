@@ -194,8 +194,7 @@ pub(super) fn from_text(path: &Path, text: &str) -> Result<HandModel, HandError>
         ));
     }
     actuation::add_motors(&mut model, &robot, &joint_of, &at)?;
-    model.joint_inequalities = super::inequalities::from_couplings(&model);
-    model.pads = super::find_pads(&model, path)?;
+    super::finish_model(&mut model, path)?;
     Ok(model)
 }
 
