@@ -366,11 +366,15 @@ fn exercise_hand(model: &tendongrasp::hand::HandModel, object: &ObjectShape) {
         let p = state.body_pos[pad.body] + state.body_quat[pad.body] * pad.position;
         state.point_jacobian(model, pad.body, &p, &mut jacobian);
     }
-    let base = Isometry3::identity();
-    let _ = state.penetration(model, &base, object, &base);
-    for g in (0..model.geoms.len()).take(100) {
-        if let Some(collider) = model.geoms[g].shape.collider() {
-            let _ = object.nearest_contact(&collider, &state.geom_pose(model, g), 0.01);
+    // The first 50 collision geoms (a model may have any number; each query costs the same).
+    for g in (0..model.geoms.len())
+        .filter(|&g| model.geoms[g].collision)
+        .take(50)
+    {
+        if let Some(collider) = &model.colliders[g] {
+            let pose = state.geom_pose(model, g);
+            let _ = object.penetration(collider, &pose);
+            let _ = object.nearest_contact(collider, &pose, 0.01);
         }
     }
 }

@@ -52,6 +52,29 @@ fn long(format: Format) {
     assert_eq!(stats.failures(), 0, "{}: {stats:?}", format.name());
 }
 
+/// Runs the inputs named by `FUZZ_REPLAY` (kept findings, `FORMAT-…` by name) again and
+/// prints how each ends and how long it takes.
+#[test]
+#[ignore = "replays kept inputs: FUZZ_REPLAY=target/tmp/fuzz/findings/mjcf-1-1.xml"]
+fn replay() {
+    let paths = std::env::var("FUZZ_REPLAY").unwrap_or_default();
+    for path in paths.split_whitespace() {
+        let name = std::path::Path::new(path)
+            .file_name()
+            .and_then(|n| n.to_str())
+            .unwrap_or("");
+        let format = Format::ALL
+            .into_iter()
+            .find(|f| name.starts_with(&format!("{}-", f.name())))
+            .unwrap_or_else(|| panic!("{path}: name it FORMAT-…"));
+        let input = std::fs::read(path).unwrap();
+        let workspace = formats::Workspace::new(format, &run::root());
+        let t = std::time::Instant::now();
+        let outcome = format.run(&workspace, &input);
+        println!("{path}: {outcome:?} in {:?}", t.elapsed());
+    }
+}
+
 macro_rules! targets {
     ($($format:ident: $short:ident, $long:ident;)*) => {
         $(

@@ -11,8 +11,22 @@ use std::panic::{catch_unwind, AssertUnwindSafe};
 use std::path::PathBuf;
 use std::time::{Duration, Instant};
 
-/// Longest one input may run.
+/// Longest one input may run (processor time of its thread where the system reports it, so
+/// that other processes on the machine do not make an input look slow).
 pub const TIME_LIMIT: Duration = Duration::from_secs(1);
+
+/// Longest one input may take on the wall clock (an input that blocks, on a pipe say).
+pub const WALL_LIMIT: Duration = Duration::from_secs(5);
+
+/// This thread's processor time (Linux: `/proc/thread-self/stat`, 10 ms resolution), or `None`
+/// where it is not known.
+fn thread_time() -> Option<Duration> {
+    let stat = std::fs::read_to_string("/proc/thread-self/stat").ok()?;
+    // The fields after the command name (which is in parentheses and may hold spaces).
+    let fields: Vec<&str> = stat.rsplit_once(')')?.1.split_whitespace().collect();
+    let ticks: u64 = fields.get(11)?.parse::<u64>().ok()? + fields.get(12)?.parse::<u64>().ok()?;
+    Some(Duration::from_millis(ticks * 10))
+}
 
 /// Most memory one input may need (above what the fuzzer holds).
 pub const MEMORY_LIMIT: usize = 256 << 20;
@@ -80,9 +94,15 @@ pub fn fuzz(format: Format, budget: Duration, seed: u64) -> Stats {
         std::fs::write(&current, &input).unwrap();
         let held = alloc::held();
         alloc::reset_peak();
-        let t = Instant::now();
+        let (t, cpu) = (Instant::now(), thread_time());
         let outcome = catch_unwind(AssertUnwindSafe(|| format.run(&workspace, &input)));
-        let elapsed = t.elapsed();
+        let wall = t.elapsed();
+        let elapsed = match (cpu, thread_time()) {
+            (Some(a), Some(b)) => b.saturating_sub(a),
+            _ => wall,
+        };
+        // An input that blocks uses no processor time: the wall clock catches it.
+        let elapsed = if wall > WALL_LIMIT { wall } else { elapsed };
         let peak = alloc::peak_above(held);
         stats.executions += 1;
         if elapsed > stats.slowest {
