@@ -282,6 +282,26 @@ fn meshes_without_a_surface_and_overflowing_values_are_refused() {
 }
 
 #[test]
+fn a_subnormal_coordinate_does_not_break_the_bvh() {
+    // Found by fuzzing: a vertex at y = 1e-320 beside vertices at y = 0 made parry's BVH build
+    // index out of bounds (it bins by 8 / the extent of the triangles' centres).
+    let path = PathBuf::from("tests/data/fuzz/found/subnormal_coordinate.obj");
+    let mesh = load_mesh(&path, 1.0).unwrap().mesh;
+    let (mesh, report) = tendongrasp::object::repair(&mesh);
+    let shape = ObjectShape::new(mesh, report.watertight()).unwrap();
+    let p = shape.closest_point(&Point3::new(0.0, 0.1, 0.0));
+    assert!(p.distance.is_finite());
+    // A mesh smaller than a micrometre is refused, at load and as an object.
+    let dir = folder("tiny");
+    let tiny = write(
+        &dir,
+        "tiny.obj",
+        "v 0 0 0\nv 1e-9 0 0\nv 0 1e-9 0\nf 1 2 3\n",
+    );
+    mesh_fails(&tiny, &["bounds", "across", "scale"]);
+}
+
+#[test]
 fn clarabel_is_right_for_caps_of_a_billion_newtons() {
     let dir = folder("clarabel");
     let bottle = std::fs::read_to_string("problems/bottle_abstract.json").unwrap();

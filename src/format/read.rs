@@ -129,6 +129,7 @@ mod tests {
         assert_eq!(index.line_column(8), (4, 2));
     }
 
+    #[cfg(unix)]
     #[test]
     fn endless_files_stop_at_the_limit() {
         let e = read_bytes(Path::new("/dev/zero"), 1000, "a test file").unwrap_err();

@@ -41,7 +41,9 @@ pub enum ObjectError {
         path: PathBuf,
     },
     /// A scale that is not a finite positive number.
-    #[error("scale must be a finite number > 0, got {0}")]
+    #[error(
+        "a scale must be a finite number > 0 (per axis: non-zero, negative to mirror), got {0}"
+    )]
     BadScale(f64),
     /// A mesh that cannot serve a computation (no triangles, no enclosed volume).
     #[error("{0}")]

@@ -4,15 +4,22 @@
 use super::error::ObjectError;
 use super::mesh::TriangleMesh;
 use super::parse;
+use crate::numbers::Quantity;
 use std::path::Path;
 
 /// Largest accepted mesh file (a 2-million-triangle binary STL is 100 MB).
 pub const MAX_MESH_FILE_BYTES: u64 = 512 * 1024 * 1024;
 
-/// Largest accepted coordinate magnitude after scaling (m). Beyond it, the products a mesh's
-/// volume and inertia are made of (up to the fifth power of a coordinate) lose every digit or
-/// overflow, and no graspable object is a thousand kilometres across.
-pub const MAX_COORDINATE: f64 = 1e6;
+/// Largest accepted coordinate magnitude after scaling (m): [`crate::numbers::MAX_LENGTH`].
+/// Beyond it, the products a mesh's volume and inertia are made of (up to the fifth power of a
+/// coordinate) lose every digit or overflow, and no graspable object is a thousand kilometres
+/// across.
+pub const MAX_COORDINATE: f64 = crate::numbers::MAX_LENGTH;
+
+/// Smallest accepted mesh (m, the bounding box's diagonal after scaling): a micrometre. A
+/// smaller mesh is no graspable object (is the scale right?), and its own precision reaches
+/// the subnormal numbers parry cannot bin.
+pub const MIN_EXTENT: f64 = 1e-6;
 
 /// A mesh as read from a file, scaled to metres, before repair, with warnings for the user.
 #[derive(Debug, Clone)]
@@ -38,7 +45,8 @@ pub fn load_mesh(path: &Path, scale: f64) -> Result<LoadedMesh, ObjectError> {
 ///
 /// Errors name the file and the line or element: an unreadable file or one larger than
 /// [`MAX_MESH_FILE_BYTES`], malformed content, NaN or infinite coordinates, coordinates beyond
-/// ±[`MAX_COORDINATE`] m after scaling, indices out of range, and a mesh with no triangle left
+/// ±[`MAX_COORDINATE`] m after scaling, a mesh less than [`MIN_EXTENT`] across, indices out of
+/// range, and a mesh with no triangle left
 /// once degenerate ones are dropped (all vertices equal, zero-area faces).
 pub fn load_mesh_scaled(path: &Path, scale: [f64; 3]) -> Result<LoadedMesh, ObjectError> {
     if let Some(&s) = scale.iter().find(|s| !(s.is_finite() && **s != 0.0)) {
@@ -77,18 +85,10 @@ pub fn load_mesh_scaled(path: &Path, scale: [f64; 3]) -> Result<LoadedMesh, Obje
         for k in 0..3 {
             v[k] *= scale[k];
         }
-        if let Some(x) = v.iter().find(|x| !x.is_finite()) {
+        if let Err(reason) = crate::numbers::check_all(v.coords.as_slice(), Quantity::Length) {
             return Err(malformed(
                 vertex_at(i),
-                format!("has a coordinate that is not a finite number ({x})"),
-            ));
-        }
-        if let Some(x) = v.iter().find(|x| x.abs() > MAX_COORDINATE) {
-            return Err(malformed(
-                vertex_at(i),
-                format!(
-                    "has a coordinate of {x:.3e} m, beyond ±{MAX_COORDINATE:.0e} m: is the scale right?"
-                ),
+                format!("a coordinate: {reason} (after scaling: is the scale right?)"),
             ));
         }
     }
@@ -107,6 +107,15 @@ pub fn load_mesh_scaled(path: &Path, scale: [f64; 3]) -> Result<LoadedMesh, Obje
         return Err(ObjectError::Empty {
             path: path.to_path_buf(),
         });
+    }
+    let diagonal = mesh.diagonal();
+    if diagonal < MIN_EXTENT {
+        return Err(malformed(
+            "bounds".into(),
+            format!(
+                "the mesh is {diagonal:.3e} m across, less than {MIN_EXTENT:.0e} m: is the scale right?"
+            ),
+        ));
     }
     let mut warnings = Vec::new();
     let [lo, hi] = mesh.bounds();

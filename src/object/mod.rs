@@ -20,7 +20,9 @@ mod sample;
 pub mod shapes;
 
 pub use error::ObjectError;
-pub use load::{load_mesh, load_mesh_scaled, LoadedMesh, MAX_COORDINATE, MAX_MESH_FILE_BYTES};
+pub use load::{
+    load_mesh, load_mesh_scaled, LoadedMesh, MAX_COORDINATE, MAX_MESH_FILE_BYTES, MIN_EXTENT,
+};
 pub use mass::MassProperties;
 pub use mesh::TriangleMesh;
 pub use query::{Collider, Deepest, ObjectShape, SurfacePoint};

@@ -253,6 +253,20 @@ impl Collider {
     }
 }
 
+/// The mesh's vertices rounded to the nearest multiple of `q = 2^(⌊log₂ d⌋ − 52)`, `d` its
+/// bounding-box diagonal: at most half an ulp at the mesh's own scale, so no coordinate of the
+/// size of the mesh changes, while coordinates much smaller than it (1e-320 next to 0.1) become
+/// multiples of `q`. parry's BVH bins triangles by `8 / (extent of their centres)`, which
+/// overflows (and indexes out of bounds) when two centres differ by a subnormal amount; on the
+/// grid, centres are equal or at least `q/2` apart.
+fn snapped(mesh: &TriangleMesh) -> Vec<Point3<f64>> {
+    let q = 2f64.powi(mesh.diagonal().log2().floor() as i32 - 52);
+    mesh.vertices
+        .iter()
+        .map(|v| v.map(|x| (x / q).round() * q))
+        .collect()
+}
+
 /// An object ready for queries: its repaired mesh in parry's BVH.
 pub struct ObjectShape {
     mesh: TriangleMesh,
@@ -281,12 +295,17 @@ impl ObjectShape {
                 "an object's vertices must be finite numbers",
             ));
         }
+        if mesh.diagonal() < super::MIN_EXTENT {
+            return Err(ObjectError::Unusable(
+                "an object must be at least a micrometre across",
+            ));
+        }
         let flags = if watertight {
             TriMeshFlags::ORIENTED
         } else {
             TriMeshFlags::empty()
         };
-        let trimesh = TriMesh::with_flags(mesh.vertices.clone(), mesh.triangles.clone(), flags)
+        let trimesh = TriMesh::with_flags(snapped(&mesh), mesh.triangles.clone(), flags)
             .map_err(|_| ObjectError::NotWatertight("a BVH"))?;
         Ok(ObjectShape {
             bounds: mesh.bounds(),

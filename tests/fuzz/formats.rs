@@ -231,6 +231,7 @@ impl Format {
                 "objects/cylinder.obj",
                 "objects/hammer.obj",
                 "objects/plate.obj",
+                "tests/data/fuzz/found/subnormal_coordinate.obj",
             ]),
             Format::Stl => read(&["tests/data/fuzz/box.stl", "tests/data/fuzz/box_binary.stl"]),
             Format::Ply => read(&[
@@ -416,6 +417,14 @@ fn exercise_mesh(mesh: &tendongrasp::object::TriangleMesh) -> Result<(), Finding
             0.01,
         );
     }
+    // The mesh as a hand's collider (a mesh geom's convex hull).
+    let hull = Collider::convex_hull(mesh.vertices.clone());
+    let _ = shape.penetration(&hull, &Isometry3::identity());
+    let _ = hull.overlap(
+        &Isometry3::identity(),
+        &hull,
+        &Isometry3::translation(0.001, 0.0, 0.0),
+    );
     let _ = sample_surface(&mesh, 20, 1);
     let _ = sample_even(&mesh, 5, 1);
     Ok(())
