@@ -331,6 +331,25 @@ fn clarabel_is_right_for_caps_of_a_billion_newtons() {
             "{backend}: Q = {q}"
         );
     }
+    // Caps nine orders of magnitude apart (found by fuzzing: clarabel said α = 23.5 along +x,
+    // where only the 13.94 N contact pushes).
+    let path = write(
+        &dir,
+        "mixed.json",
+        bottle.replacen("13.94", "4294967296", 1),
+    );
+    for backend in ["simplex", "clarabel"] {
+        let out = tendongrasp(&[
+            "solve",
+            path.to_str().unwrap(),
+            "--json",
+            "--backend",
+            backend,
+        ]);
+        let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+        let alpha = v["directions"][1]["alpha"].as_f64().unwrap();
+        assert!((alpha - 13.94).abs() <= 1e-6, "{backend}: α = {alpha}");
+    }
 }
 
 #[test]

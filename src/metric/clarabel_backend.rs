@@ -5,15 +5,17 @@
 //! (`−s` in the wrench rows) through `update_A`, so the sparsity pattern, the equilibration and
 //! the symbolic factorisation are reused.
 //!
-//! Forces are solved for in units of a force scale `S` (see [`force_scale`]) and activations in
-//! units of their bounds: with `f = S f̃`, `α = S α̃`, `τ = S τ̃` and `a_k = c_k ã_k`
-//! (`c_k = max(|lower_k|, |upper_k|)`), the wrench and friction rows are unchanged (they are
-//! homogeneous in the forces), the caps become `n·f̃ ≤ N/S`, the joint rows
-//! `Jᵀ f̃ = Σ_k (c_k/S) M_k ã_k` and the activation bounds `lower_k/c_k ≤ ã_k ≤ upper_k/c_k`
-//! (within [−1, 1]). The solver then sees numbers near 1 whatever the units: without this, clarabel's absolute tolerances let a
-//! problem with 1e9 N caps stop "solved" at α = 6.4e6 instead of 1e9. Every optimum is then
-//! checked against the original problem ([`constraint_violation`]) and by its duality gap; one
-//! that fails either is reported `failed`, never `optimal`.
+//! Every variable is solved for in its own unit: α, the contact forces and the torsional moments
+//! in units of a force scale `S` ([`force_scale`]), activation k in units of its bounds
+//! `c_k = max(|lower_k|, |upper_k|)` (finite ones). With `x = u ⊙ x̃` the equality rows are
+//! divided by `S` (`Σ W_j f̃_j = α̃ s`, `Jᵀ f̃ = Σ_k (c_k/S) M_k ã_k`), the caps become
+//! `n·f̃ ≤ N/S` and the activation bounds `lower_k/c_k ≤ ã_k ≤ upper_k/c_k`; the friction rows are
+//! homogeneous in each contact's force and unchanged. The solver then sees numbers near 1
+//! whatever the units: without this, clarabel's absolute tolerances let a problem with 1e9 N
+//! caps stop "solved" at α = 6.4e6 instead of 1e9. Every optimum is then checked against the
+//! original problem ([`constraint_violation`], relative to α) and by its duality gap; one that
+//! fails either is reported `failed`, never `optimal`, and so is an "unbounded" answer for a
+//! problem whose every contact is capped.
 
 use super::error::MetricError;
 use super::layout::{VariableLayout, ALPHA};
@@ -34,10 +36,11 @@ pub struct ClarabelSolver {
     layout: VariableLayout,
     /// The problem, to check each optimum against.
     problem: Problem,
-    /// The force scale `S` of the module's documentation.
-    scale: f64,
-    /// The activation scales `c_k`.
-    activation_scales: Vec<f64>,
+    /// Each variable's unit (see the module's documentation): `x = unit ⊙ x̃`.
+    units: Vec<f64>,
+    /// Whether α is bounded whatever the direction: the abstract model with every contact's
+    /// normal force capped (an unbounded answer is then the solver's failure).
+    bounded: bool,
     /// Contact forces along an unboundedness certificate.
     ray_forces: Vec<nalgebra::Vector3<f64>>,
     /// The optimum in the problem's units.
@@ -58,17 +61,19 @@ fn bound_scale(lower: f64, upper: f64) -> f64 {
         .fold(0.0, |m: f64, x| m.max(x.abs()))
 }
 
-/// The force scale of a problem: for a hand, the median over the actuators of the largest
+/// The force scale `S` of a problem: for a hand, the median over the actuators of the largest
 /// joint torque each produces divided by the largest lever arm (a force the joints can resist;
 /// the median, so that one actuator a billion times stronger than the others does not shrink
 /// every other force below the solver's tolerances); for the abstract model, whose forces only
-/// the caps bound, the largest normal-force cap; 1 when neither gives one.
+/// the caps bound, the smallest normal-force cap (a weak contact's force stays well above the
+/// tolerances; a strong one's may be large, which the relative tolerances handle); 1 when
+/// neither gives one.
 pub fn force_scale(problem: &Problem) -> f64 {
-    let caps = problem
+    let smallest_cap = problem
         .contacts()
         .iter()
         .filter_map(|c| c.max_normal_force)
-        .fold(0.0, f64::max);
+        .reduce(f64::min);
     let scale = match problem.transmission() {
         Some(t) => {
             let a = &t.actuation;
@@ -79,15 +84,30 @@ pub fn force_scale(problem: &Problem) -> f64 {
                 .map(|f| f / lever)
                 .collect();
             forces.sort_by(f64::total_cmp);
-            forces.get(forces.len() / 2).copied().unwrap_or(caps)
+            forces.get(forces.len() / 2).copied().or(smallest_cap)
         }
-        None => caps,
-    };
+        None => smallest_cap,
+    }
+    .unwrap_or(1.0);
     if scale.is_finite() && scale > 0.0 {
         scale
     } else {
         1.0
     }
+}
+
+/// Each variable's unit: `S` for α, every contact force and torsional moment, `c_k` (the
+/// largest finite magnitude of its bounds, else 1) for activation k.
+fn units(problem: &Problem, layout: &VariableLayout) -> Vec<f64> {
+    let mut units = vec![force_scale(problem); layout.len];
+    if let Some(t) = problem.transmission() {
+        let a = &t.actuation;
+        for k in 0..a.matrix.ncols() {
+            let c = bound_scale(a.lower[k], a.upper[k]);
+            units[layout.activation_offset + k] = if c > 0.0 { c } else { 1.0 };
+        }
+    }
+    units
 }
 
 /// Clarabel settings chosen for these small, dense, well-scaled problems:
@@ -137,22 +157,12 @@ impl ClarabelSolver {
     pub fn new(problem: &Problem, form: PyramidForm) -> Result<Self, MetricError> {
         let layout = VariableLayout::new(problem, form);
         let n = layout.len;
-        let scale = force_scale(problem);
-        let activation_scales: Vec<f64> = problem.transmission().map_or(Vec::new(), |t| {
-            let a = &t.actuation;
-            (0..a.matrix.ncols())
-                .map(|k| {
-                    Some(a.lower[k].abs().max(a.upper[k].abs()))
-                        .filter(|c| *c > 0.0)
-                        .unwrap_or(1.0)
-                })
-                .collect()
-        });
+        let units = units(problem, &layout);
+        let scale = units[ALPHA];
+        // Equality rows divided by S, each column times its unit.
         let mut eq = layout.equality_matrix(problem);
-        // Joint rows: Jᵀ f̃ − Σ_k (c_k/S) M_k ã_k = 0.
-        for (k, c) in activation_scales.iter().enumerate() {
-            eq.column_mut(layout.activation_offset + k)
-                .scale_mut(c / scale);
+        for (c, u) in units.iter().enumerate() {
+            eq.column_mut(c).scale_mut(u / scale);
         }
         let mut rows = Rows {
             entries: Vec::new(),
@@ -195,7 +205,8 @@ impl ClarabelSolver {
                 .map(|(k, &v)| (o + k, v))
                 .collect();
             if let Some(cap) = contact.max_normal_force {
-                rows.push(&normal, cap / scale);
+                // n·f ≤ N in the contact's unit F: n·z̃ ≤ N/F.
+                rows.push(&normal, cap / units[o]);
             }
             if let Some(t) = layout.torsion_index[j] {
                 let gamma = contact.torsional_friction;
@@ -208,8 +219,9 @@ impl ClarabelSolver {
         }
         if let Some(t) = problem.transmission() {
             let act = &t.actuation;
-            for (i, c) in activation_scales.iter().enumerate() {
+            for i in 0..act.matrix.ncols() {
                 let col = layout.activation_offset + i;
+                let c = units[col];
                 if act.upper[i].is_finite() {
                     rows.push(&[(col, 1.0)], act.upper[i] / c);
                 }
@@ -248,8 +260,12 @@ impl ClarabelSolver {
             solver,
             layout,
             problem: problem.clone(),
-            scale,
-            activation_scales,
+            units,
+            bounded: problem.transmission().is_none()
+                && problem
+                    .contacts()
+                    .iter()
+                    .all(|c| c.max_normal_force.is_some()),
             ray_forces: Vec::new(),
             unscaled: Vec::new(),
         })
@@ -291,22 +307,15 @@ impl DirectionSolver for ClarabelSolver {
         let sol = &self.solver.solution;
         match sol.status {
             SolverStatus::Solved | SolverStatus::AlmostSolved => {
-                // Back to the problem's units: α, forces and moments times S, activations
-                // times c_k.
+                // Back to the problem's units.
                 self.unscaled.clear();
-                self.unscaled.extend_from_slice(&sol.x);
-                let (forces, activations) =
-                    self.unscaled.split_at_mut(self.layout.activation_offset);
-                forces.iter_mut().for_each(|x| *x *= self.scale);
-                activations
-                    .iter_mut()
-                    .zip(&self.activation_scales)
-                    .for_each(|(x, c)| *x *= c);
+                self.unscaled
+                    .extend(sol.x.iter().zip(&self.units).map(|(x, u)| x * u));
                 let gap = (sol.obj_val - sol.obj_val_dual).abs();
                 self.layout.write_optimum(&self.unscaled, out);
                 let violation = constraint_violation(&self.problem, s, out);
                 let alpha = out.alpha.unwrap_or(f64::NAN).abs();
-                let trusted = violation <= OPTIMUM_TOLERANCE * self.scale.max(alpha).max(1.0)
+                let trusted = violation <= OPTIMUM_TOLERANCE * alpha.max(1.0)
                     && gap <= OPTIMUM_TOLERANCE * sol.obj_val.abs().max(1.0);
                 if !trusted {
                     out.set_without_optimum(
@@ -317,6 +326,14 @@ impl DirectionSolver for ClarabelSolver {
                         ),
                     );
                 }
+            }
+            SolverStatus::DualInfeasible | SolverStatus::AlmostDualInfeasible
+                if self.bounded =>
+            {
+                out.set_without_optimum(
+                    DirectionStatus::Failed,
+                    "clarabel reports α unbounded, but every contact's normal force is capped: its caps span too many orders of magnitude for its tolerances".into(),
+                )
             }
             SolverStatus::DualInfeasible | SolverStatus::AlmostDualInfeasible => {
                 self.layout.write_forces(&sol.x, &mut self.ray_forces);

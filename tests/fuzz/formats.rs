@@ -430,6 +430,29 @@ fn exercise_mesh(mesh: &tendongrasp::object::TriangleMesh) -> Result<(), Finding
     Ok(())
 }
 
+/// The largest force a problem's numbers allow: its largest cap, or the largest torque an
+/// actuator produces over the largest lever arm; at least 1.
+fn force_scale(problem: &tendongrasp::metric::Problem) -> f64 {
+    let caps = problem
+        .contacts()
+        .iter()
+        .filter_map(|c| c.max_normal_force)
+        .fold(1.0, f64::max);
+    problem.transmission().map_or(caps, |t| {
+        let a = &t.actuation;
+        let lever = t.jacobian.amax().max(1e-300);
+        (0..a.matrix.ncols())
+            .map(|k| {
+                let bound = [a.lower[k], a.upper[k]]
+                    .iter()
+                    .filter(|x| x.is_finite())
+                    .fold(0.0, |m: f64, x| m.max(x.abs()));
+                a.matrix.column(k).amax() * bound / lever
+            })
+            .fold(caps, f64::max)
+    })
+}
+
 /// Whether the nonzero magnitudes of `values` span more than `ratio`. A task direction whose
 /// components span more than 1e5 (`[0, 4e9, 1]`) has components near the solvers' precision,
 /// where α may jump (with `[0, 1, 0]` exactly, a torque balance may force α = 0; with a 1e-10
@@ -498,18 +521,20 @@ fn solve_both(
         }
     }
     if let (Some(c), Some(s)) = (&clarabel, &simplex) {
-        // Agreement to 1e-4 of the largest α of the problem: the solvers' tolerances are
-        // relative to the problem's scale, not to each direction's α.
+        // Agreement to 1e-6 of the problem's force scale (its largest cap, or the largest
+        // force an actuator can resist through the largest lever arm) or of its largest α:
+        // interior-point and simplex answers agree to their tolerances of the problem's largest
+        // numbers, not of each direction's α.
         let scale = c
             .directions
             .iter()
             .chain(&s.directions)
             .filter_map(|d| d.solution.alpha)
-            .fold(1.0, |m: f64, a| m.max(a.abs()));
+            .fold(force_scale(problem), |m: f64, a| m.max(a.abs()));
         for (dc, ds) in c.directions.iter().zip(&s.directions) {
             if let (Some(a), Some(b)) = (dc.solution.alpha, ds.solution.alpha) {
                 let tiny = spans_more_than(&mut dc.task.iter().copied(), 1e5);
-                if (a - b).abs() > 1e-4 * scale && !ill_conditioned(problem) && !tiny {
+                if (a - b).abs() > 1e-6 * scale && !ill_conditioned(problem) && !tiny {
                     return Err(format!(
                         "clarabel and the simplex disagree along {:?}: α = {a} and {b}",
                         dc.task
