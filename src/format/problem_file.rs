@@ -21,7 +21,6 @@ use super::error::FormatError;
 use crate::metric::{Actuation, Contact, FrictionModel, MetricError, Problem, Transmission};
 use nalgebra::{DMatrix, DVector, Vector3, Vector6};
 use serde::Deserialize;
-use std::io::Read;
 use std::path::Path;
 
 /// Largest accepted problem file: far beyond any hand (8 contacts × 30 joints is ~10 kB).
@@ -90,23 +89,9 @@ pub fn read_problem(path: &Path) -> Result<ProblemSpec, FormatError> {
     parse_problem(&text).map_err(|e| e.at(path))
 }
 
-/// Reads a text file of at most `limit` bytes.
+/// Reads a JSON file of this crate's formats (problem, grasp, targets) of at most `limit` bytes.
 pub(crate) fn read_limited(path: &Path, limit: u64) -> Result<String, FormatError> {
-    let io = |cause| FormatError::Io {
-        path: path.to_path_buf(),
-        cause,
-    };
-    let file = std::fs::File::open(path).map_err(io)?;
-    let mut text = String::new();
-    file.take(limit + 1).read_to_string(&mut text).map_err(io)?;
-    if text.len() as u64 > limit {
-        return Err(FormatError::TooLarge {
-            path: path.to_path_buf(),
-            size: text.len() as u64,
-            limit,
-        });
-    }
-    Ok(text)
+    Ok(super::read_text(path, limit, "a JSON file")?)
 }
 
 /// A parse failure before the file's name is known.
@@ -164,7 +149,8 @@ impl std::fmt::Display for ParseFailure {
     }
 }
 
-/// Deserialises JSON text, reporting the path of the field where it failed.
+/// Deserialises JSON text, reporting the path of the field where it failed; a number beyond
+/// ±[`crate::numbers::MAX_FORCE`] is an error at its line and column.
 pub(crate) fn deserialize_json<T: serde::de::DeserializeOwned>(
     text: &str,
 ) -> Result<T, ParseFailure> {
@@ -174,10 +160,10 @@ pub(crate) fn deserialize_json<T: serde::de::DeserializeOwned>(
         let inner = e.into_inner();
         let message = inner.to_string();
         // serde_json appends " at line L column C"; keep the message itself.
-        let mut message = match message.rfind(" at line ") {
-            Some(i) => message[..i].to_string(),
-            None => message,
-        };
+        let mut message = super::redact(match message.rfind(" at line ") {
+            Some(i) => &message[..i],
+            None => &message,
+        });
         if message == "expected value" {
             message += " (JSON has no NaN or Infinity: write a finite number)";
         }
@@ -194,6 +180,7 @@ pub(crate) fn deserialize_json<T: serde::de::DeserializeOwned>(
         line: e.line(),
         column: e.column(),
     })?;
+    super::magnitudes::check_magnitudes(text)?;
     Ok(value)
 }
 
@@ -274,10 +261,14 @@ fn convert(raw: RawProblem) -> Result<ProblemSpec, MetricError> {
     };
     let origin = Vector3::from(raw.wrench_origin.unwrap_or([0.0; 3]));
     let problem = Problem::new(contacts, origin, friction_model, transmission)?;
-    if raw.task.is_empty() {
+    if raw.task.is_empty() || raw.task.len() > crate::metric::MAX_TASK_WRENCHES {
         return Err(MetricError::invalid(
             "task",
-            "at least one task wrench is required",
+            format!(
+                "give between 1 and {} task wrenches, got {}",
+                crate::metric::MAX_TASK_WRENCHES,
+                raw.task.len()
+            ),
         ));
     }
     let task = raw

@@ -260,6 +260,9 @@ pub struct HandModel {
     /// Each geom's collider ([`GeomShape::collider`]), built once at load; `None` for visual
     /// geoms and planes.
     pub colliders: Vec<Option<crate::object::Collider>>,
+    /// What the loader found questionable but not wrong (a URDF joint without an effort limit,
+    /// which no motor drives), each naming the file and line.
+    pub warnings: Vec<String>,
 }
 
 impl HandModel {
@@ -286,6 +289,7 @@ impl HandModel {
             passive: Default::default(),
             contact_exclusions: Vec::new(),
             colliders: Vec::new(),
+            warnings: Vec::new(),
         }
     }
 

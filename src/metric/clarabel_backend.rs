@@ -4,11 +4,24 @@
 //! s ∈ K` with `q = −e_α`; each direction only overwrites the six entries of the α column
 //! (`−s` in the wrench rows) through `update_A`, so the sparsity pattern, the equilibration and
 //! the symbolic factorisation are reused.
+//!
+//! Every variable is solved for in its own unit: α, the contact forces and the torsional moments
+//! in units of a force scale `S` ([`force_scale`]), activation k in units of its bounds
+//! `c_k = max(|lower_k|, |upper_k|)` (finite ones). With `x = u ⊙ x̃` the equality rows are
+//! divided by `S` (`Σ W_j f̃_j = α̃ s`, `Jᵀ f̃ = Σ_k (c_k/S) M_k ã_k`), the caps become
+//! `n·f̃ ≤ N/S` and the activation bounds `lower_k/c_k ≤ ã_k ≤ upper_k/c_k`; the friction rows are
+//! homogeneous in each contact's force and unchanged. The solver then sees numbers near 1
+//! whatever the units: without this, clarabel's absolute tolerances let a problem with 1e9 N
+//! caps stop "solved" at α = 6.4e6 instead of 1e9. Every optimum is then checked against the
+//! original problem ([`constraint_violation`], relative to α) and by its duality gap; one that
+//! fails either is reported `failed`, never `optimal`, and so is an "unbounded" answer for a
+//! problem whose every contact is capped.
 
 use super::error::MetricError;
 use super::layout::{VariableLayout, ALPHA};
 use super::parametrisation::{ForceSet, PyramidForm};
 use super::problem::Problem;
+use super::residual::constraint_violation;
 use super::solution::{unbounded_message, DirectionSolution, DirectionStatus, INFEASIBLE_MESSAGE};
 use super::DirectionSolver;
 use clarabel::algebra::CscMatrix;
@@ -21,9 +34,80 @@ use nalgebra::Vector6;
 pub struct ClarabelSolver {
     solver: DefaultSolver<f64>,
     layout: VariableLayout,
-    has_transmission: bool,
+    /// The problem, to check each optimum against.
+    problem: Problem,
+    /// Each variable's unit (see the module's documentation): `x = unit ⊙ x̃`.
+    units: Vec<f64>,
+    /// Whether α is bounded whatever the direction: the abstract model with every contact's
+    /// normal force capped (an unbounded answer is then the solver's failure).
+    bounded: bool,
     /// Contact forces along an unboundedness certificate.
     ray_forces: Vec<nalgebra::Vector3<f64>>,
+    /// The optimum in the problem's units.
+    unscaled: Vec<f64>,
+}
+
+/// Largest relative constraint violation and duality gap of an optimum reported `optimal`:
+/// clarabel's own tolerances for an "almost solved" problem (1e-4 on feasibility, 5e-5 on the
+/// gap), so that the check rejects what is wrong, not what is merely less precise.
+const OPTIMUM_TOLERANCE: f64 = 1e-4;
+
+/// The largest finite magnitude of an activation's bounds (0 for a column free both ways, whose
+/// reaction is then measured in units of its matrix column).
+fn bound_scale(lower: f64, upper: f64) -> f64 {
+    [lower, upper]
+        .iter()
+        .filter(|x| x.is_finite())
+        .fold(0.0, |m: f64, x| m.max(x.abs()))
+}
+
+/// The force scale `S` of a problem: for a hand, the median over the actuators of the largest
+/// joint torque each produces divided by the largest lever arm (a force the joints can resist;
+/// the median, so that one actuator a billion times stronger than the others does not shrink
+/// every other force below the solver's tolerances); for the abstract model, whose forces only
+/// the caps bound, the smallest normal-force cap (a weak contact's force stays well above the
+/// tolerances; a strong one's may be large, which the relative tolerances handle); 1 when
+/// neither gives one.
+pub fn force_scale(problem: &Problem) -> f64 {
+    let smallest_cap = problem
+        .contacts()
+        .iter()
+        .filter_map(|c| c.max_normal_force)
+        .reduce(f64::min);
+    let scale = match problem.transmission() {
+        Some(t) => {
+            let a = &t.actuation;
+            let lever = t.jacobian.amax();
+            let mut forces: Vec<f64> = (0..a.matrix.ncols())
+                .map(|k| a.matrix.column(k).amax() * bound_scale(a.lower[k], a.upper[k]))
+                .filter(|f| *f > 0.0)
+                .map(|f| f / lever)
+                .collect();
+            forces.sort_by(f64::total_cmp);
+            forces.get(forces.len() / 2).copied().or(smallest_cap)
+        }
+        None => smallest_cap,
+    }
+    .unwrap_or(1.0);
+    if scale.is_finite() && scale > 0.0 {
+        scale
+    } else {
+        1.0
+    }
+}
+
+/// Each variable's unit: `S` for α, every contact force and torsional moment, `c_k` (the
+/// largest finite magnitude of its bounds, else 1) for activation k.
+fn units(problem: &Problem, layout: &VariableLayout) -> Vec<f64> {
+    let mut units = vec![force_scale(problem); layout.len];
+    if let Some(t) = problem.transmission() {
+        let a = &t.actuation;
+        for k in 0..a.matrix.ncols() {
+            let c = bound_scale(a.lower[k], a.upper[k]);
+            units[layout.activation_offset + k] = if c > 0.0 { c } else { 1.0 };
+        }
+    }
+    units
 }
 
 /// Clarabel settings chosen for these small, dense, well-scaled problems:
@@ -73,7 +157,13 @@ impl ClarabelSolver {
     pub fn new(problem: &Problem, form: PyramidForm) -> Result<Self, MetricError> {
         let layout = VariableLayout::new(problem, form);
         let n = layout.len;
-        let eq = layout.equality_matrix(problem);
+        let units = units(problem, &layout);
+        let scale = units[ALPHA];
+        // Equality rows divided by S, each column times its unit.
+        let mut eq = layout.equality_matrix(problem);
+        for (c, u) in units.iter().enumerate() {
+            eq.column_mut(c).scale_mut(u / scale);
+        }
         let mut rows = Rows {
             entries: Vec::new(),
             b: Vec::new(),
@@ -115,7 +205,8 @@ impl ClarabelSolver {
                 .map(|(k, &v)| (o + k, v))
                 .collect();
             if let Some(cap) = contact.max_normal_force {
-                rows.push(&normal, cap);
+                // n·f ≤ N in the contact's unit F: n·z̃ ≤ N/F.
+                rows.push(&normal, cap / units[o]);
             }
             if let Some(t) = layout.torsion_index[j] {
                 let gamma = contact.torsional_friction;
@@ -130,11 +221,12 @@ impl ClarabelSolver {
             let act = &t.actuation;
             for i in 0..act.matrix.ncols() {
                 let col = layout.activation_offset + i;
+                let c = units[col];
                 if act.upper[i].is_finite() {
-                    rows.push(&[(col, 1.0)], act.upper[i]);
+                    rows.push(&[(col, 1.0)], act.upper[i] / c);
                 }
                 if act.lower[i].is_finite() {
-                    rows.push(&[(col, -1.0)], -act.lower[i]);
+                    rows.push(&[(col, -1.0)], -act.lower[i] / c);
                 }
             }
         }
@@ -167,8 +259,15 @@ impl ClarabelSolver {
         Ok(ClarabelSolver {
             solver,
             layout,
-            has_transmission: problem.transmission().is_some(),
+            problem: problem.clone(),
+            units,
+            bounded: problem.transmission().is_none()
+                && problem
+                    .contacts()
+                    .iter()
+                    .all(|c| c.max_normal_force.is_some()),
             ray_forces: Vec::new(),
+            unscaled: Vec::new(),
         })
     }
 }
@@ -208,13 +307,39 @@ impl DirectionSolver for ClarabelSolver {
         let sol = &self.solver.solution;
         match sol.status {
             SolverStatus::Solved | SolverStatus::AlmostSolved => {
-                self.layout.write_optimum(&sol.x, out)
+                // Back to the problem's units.
+                self.unscaled.clear();
+                self.unscaled
+                    .extend(sol.x.iter().zip(&self.units).map(|(x, u)| x * u));
+                let gap = (sol.obj_val - sol.obj_val_dual).abs();
+                self.layout.write_optimum(&self.unscaled, out);
+                let violation = constraint_violation(&self.problem, s, out);
+                let alpha = out.alpha.unwrap_or(f64::NAN).abs();
+                let trusted = violation <= OPTIMUM_TOLERANCE * alpha.max(1.0)
+                    && gap <= OPTIMUM_TOLERANCE * sol.obj_val.abs().max(1.0);
+                if !trusted {
+                    out.set_without_optimum(
+                        DirectionStatus::Failed,
+                        format!(
+                            "clarabel's optimum fails the check (constraint violation {violation:.3e}, relative duality gap {:.3e})",
+                            gap / sol.obj_val.abs().max(1.0)
+                        ),
+                    );
+                }
+            }
+            SolverStatus::DualInfeasible | SolverStatus::AlmostDualInfeasible
+                if self.bounded =>
+            {
+                out.set_without_optimum(
+                    DirectionStatus::Failed,
+                    "clarabel reports α unbounded, but every contact's normal force is capped: its caps span too many orders of magnitude for its tolerances".into(),
+                )
             }
             SolverStatus::DualInfeasible | SolverStatus::AlmostDualInfeasible => {
                 self.layout.write_forces(&sol.x, &mut self.ray_forces);
                 out.set_without_optimum(
                     DirectionStatus::Unbounded,
-                    unbounded_message(&self.ray_forces, self.has_transmission),
+                    unbounded_message(&self.ray_forces, self.problem.transmission().is_some()),
                 )
             }
             SolverStatus::PrimalInfeasible | SolverStatus::AlmostPrimalInfeasible => {

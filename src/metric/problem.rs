@@ -3,6 +3,7 @@
 use super::contact::Contact;
 use super::error::MetricError;
 use super::friction::{FrictionModel, MAX_PYRAMID_SIDES};
+use crate::numbers::{self, Quantity};
 use nalgebra::{DMatrix, DVector, Matrix3, Vector3, Vector6};
 
 /// Tolerance on the length of a contact normal: `| ‖n‖ − 1 | ≤ 1e-6`.
@@ -63,21 +64,66 @@ pub struct Problem {
     transmission: Option<Transmission>,
 }
 
-fn check_finite3(field: &str, v: &Vector3<f64>) -> Result<(), MetricError> {
-    if v.iter().all(|x| x.is_finite()) {
-        Ok(())
-    } else {
-        Err(MetricError::invalid(field, "must be 3 finite numbers"))
+/// Most contacts of one problem: far beyond a hand's (a few dozen), and small enough for the
+/// dense simplex, whose basis has `(6 + joints + caps)²` entries.
+pub const MAX_CONTACTS: usize = 256;
+
+/// Largest distance of a contact from the wrench origin (m): torques are forces times these
+/// lever arms, and over a kilometre a force residual of 1e-6 N, within any solver's tolerance,
+/// becomes a torque of a newton-metre, so that no answer can be trusted; no grasp has such a
+/// lever (its origin is the object's centre of mass).
+pub const MAX_LEVER_ARM: f64 = 1e3;
+
+/// Most joints (Jacobian columns) of one problem.
+pub const MAX_JOINTS: usize = 1024;
+
+/// Most actuators (actuation matrix columns) of one problem.
+pub const MAX_ACTUATORS: usize = 4096;
+
+/// Most task wrenches of one task (one solve each).
+pub const MAX_TASK_WRENCHES: usize = 100_000;
+
+/// Largest friction coefficient μ (and the bound of every friction pyramid's edges): far above
+/// any material pair (rubber on glass is about 1–2), low enough for the solvers' tolerances.
+pub const MAX_FRICTION: f64 = 1e3;
+
+/// Smallest non-zero friction coefficient μ (MuJoCo's `mjMINMU`): below it a pyramid's facets
+/// are numerically degenerate and the solvers' answers meaningless; write 0 for a frictionless
+/// contact.
+pub const MIN_FRICTION: f64 = 1e-5;
+
+/// Every entry of `values` passes [`numbers::check`] as `quantity`; else an error naming
+/// `field` (and the entry, for several).
+fn check_numbers(field: &str, values: &[f64], quantity: Quantity) -> Result<(), MetricError> {
+    for (k, &x) in values.iter().enumerate() {
+        numbers::check(x, quantity).map_err(|reason| {
+            let field = if values.len() > 1 {
+                format!("{field}[{k}]")
+            } else {
+                field.to_string()
+            };
+            MetricError::invalid(field, reason)
+        })?;
     }
+    Ok(())
+}
+
+fn check_finite3(field: &str, v: &Vector3<f64>) -> Result<(), MetricError> {
+    check_numbers(field, v.as_slice(), Quantity::Length)
 }
 
 impl Problem {
     /// Validates and builds a problem.
     ///
-    /// Errors name the field: at least one contact; finite positions; unit normals
-    /// (`| ‖n‖ − 1 | ≤ 1e-6`); tangents not parallel to the normal; μ ≥ 0, γ ≥ 0, N > 0; pyramid
+    /// Errors name the field: 1 to [`MAX_CONTACTS`] contacts, at most [`MAX_JOINTS`] joints and
+    /// [`MAX_ACTUATORS`] actuators; contacts within [`MAX_LEVER_ARM`] of the wrench origin; unit
+    /// normals (`| ‖n‖ − 1 | ≤ 1e-6`);
+    /// tangents not parallel to the normal; μ = 0 or [`MIN_FRICTION`] `≤ μ ≤` [`MAX_FRICTION`], γ ≥ 0, N > 0; pyramid
     /// sides in `3..=1024`; a Jacobian with `Σ (3 + soft_j)` rows; an actuation matrix with one row
-    /// per joint; activation bounds of matching length with `lower ≤ upper`; all numbers finite.
+    /// per joint; activation bounds of matching length with `lower ≤ upper`; every number finite
+    /// and within the bounds of [`crate::numbers`] (positions, γ and Jacobian entries as lengths,
+    /// caps and actuation entries as forces, directions and activation bounds as factors), so
+    /// that no product the solvers form overflows.
     pub fn new(
         contacts: Vec<Contact>,
         wrench_origin: Vector3<f64>,
@@ -99,8 +145,26 @@ impl Problem {
                 "at least one contact is required",
             ));
         }
+        if contacts.len() > MAX_CONTACTS {
+            return Err(MetricError::invalid(
+                "contacts",
+                format!(
+                    "{} contacts: at most {MAX_CONTACTS} are accepted",
+                    contacts.len()
+                ),
+            ));
+        }
         for (j, c) in contacts.iter().enumerate() {
             Self::check_contact(j, c)?;
+            let lever = (c.position - wrench_origin).norm();
+            if lever > MAX_LEVER_ARM {
+                return Err(MetricError::invalid(
+                    format!("contacts[{j}].position"),
+                    format!(
+                        "is {lever:.3e} m from the wrench origin, more than {MAX_LEVER_ARM:.0e} m: put the origin at the object (its centre of mass)"
+                    ),
+                ));
+            }
         }
         let problem = Problem {
             contacts,
@@ -117,7 +181,7 @@ impl Problem {
     fn check_contact(j: usize, c: &Contact) -> Result<(), MetricError> {
         let field = |name: &str| format!("contacts[{j}].{name}");
         check_finite3(&field("position"), &c.position)?;
-        check_finite3(&field("normal"), &c.normal)?;
+        check_numbers(&field("normal"), c.normal.as_slice(), Quantity::Factor)?;
         let len = c.normal.norm();
         if (len - 1.0).abs() > UNIT_NORMAL_TOLERANCE {
             return Err(MetricError::invalid(
@@ -126,7 +190,7 @@ impl Problem {
             ));
         }
         if let Some(t) = c.tangent {
-            check_finite3(&field("tangent"), &t)?;
+            check_numbers(&field("tangent"), t.as_slice(), Quantity::Factor)?;
             let projected = t - c.normal * c.normal.dot(&t);
             if projected.norm() <= 1e-9 * t.norm().max(1e-300) || t.norm() == 0.0 {
                 return Err(MetricError::invalid(
@@ -135,28 +199,30 @@ impl Problem {
                 ));
             }
         }
-        if !(c.friction.is_finite() && c.friction >= 0.0) {
+        let mu = c.friction;
+        if !(mu == 0.0 || (MIN_FRICTION..=MAX_FRICTION).contains(&mu)) {
             return Err(MetricError::invalid(
                 field("friction"),
-                format!("must be a finite number ≥ 0, got {}", c.friction),
-            ));
-        }
-        if !(c.torsional_friction.is_finite() && c.torsional_friction >= 0.0) {
-            return Err(MetricError::invalid(
-                field("torsional_friction"),
                 format!(
-                    "must be a finite number ≥ 0 (metres), got {}",
-                    c.torsional_friction
+                    "must be 0 (frictionless) or a number between {MIN_FRICTION:.0e} and {MAX_FRICTION:.0e}, got {mu}"
                 ),
             ));
         }
+        check_numbers(
+            &field("torsional_friction"),
+            &[c.torsional_friction],
+            Quantity::Length,
+        )?;
+        if c.torsional_friction < 0.0 {
+            return Err(MetricError::invalid(
+                field("torsional_friction"),
+                format!("must be ≥ 0 (metres), got {}", c.torsional_friction),
+            ));
+        }
         if let Some(n) = c.max_normal_force {
-            if !(n.is_finite() && n > 0.0) {
-                return Err(MetricError::invalid(
-                    field("max_normal_force"),
-                    format!("must be a finite number > 0 (newtons), got {n}"),
-                ));
-            }
+            numbers::check_positive(n, Quantity::Force).map_err(|reason| {
+                MetricError::invalid(field("max_normal_force"), format!("{reason} (newtons)"))
+            })?;
         }
         Ok(())
     }
@@ -173,16 +239,25 @@ impl Problem {
                 ),
             ));
         }
-        if j.ncols() == 0 {
+        if j.ncols() == 0 || j.ncols() > MAX_JOINTS {
             return Err(MetricError::invalid(
                 "jacobian",
-                "must have at least one joint column",
+                format!(
+                    "must have between 1 and {MAX_JOINTS} joint columns, got {}",
+                    j.ncols()
+                ),
             ));
         }
-        if j.iter().any(|x| !x.is_finite()) {
+        if let Some(x) = j
+            .iter()
+            .find(|x| numbers::check(**x, Quantity::Length).is_err())
+        {
             return Err(MetricError::invalid(
                 "jacobian",
-                "all entries must be finite numbers",
+                format!(
+                    "every entry must be a number within ±{:.0e} (m, or 1 per radian): {x} is not",
+                    numbers::MAX_LENGTH
+                ),
             ));
         }
         let a = &t.actuation;
@@ -196,13 +271,26 @@ impl Problem {
                 ),
             ));
         }
-        if a.matrix.iter().any(|x| !x.is_finite()) {
+        if let Some(x) = a
+            .matrix
+            .iter()
+            .find(|x| numbers::check(**x, Quantity::Force).is_err())
+        {
             return Err(MetricError::invalid(
                 "actuation.matrix",
-                "all entries must be finite numbers",
+                format!(
+                    "every entry must be a number within ±{:.0e} (N·m or N per unit activation): {x} is not",
+                    numbers::MAX_FORCE
+                ),
             ));
         }
         let n = a.matrix.ncols();
+        if n > MAX_ACTUATORS {
+            return Err(MetricError::invalid(
+                "actuation.matrix",
+                format!("{n} actuators: at most {MAX_ACTUATORS} are accepted"),
+            ));
+        }
         for (name, bound, wrong) in [
             ("actuation.lower", &a.lower, f64::INFINITY),
             ("actuation.upper", &a.upper, f64::NEG_INFINITY),
@@ -224,6 +312,8 @@ impl Problem {
                     "all entries must be numbers (a lower bound may be −∞, an upper +∞)",
                 ));
             }
+            let finite: Vec<f64> = bound.iter().copied().filter(|x| x.is_finite()).collect();
+            check_numbers(name, &finite, Quantity::Factor)?;
         }
         if let Some(i) = (0..n).find(|&i| a.lower[i] > a.upper[i]) {
             return Err(MetricError::invalid(
@@ -332,19 +422,18 @@ impl Problem {
     }
 }
 
-/// A task wrench `t = [f; τ]` (N, N·m), validated to be finite and non-zero.
+/// A task wrench `t = [f; τ]` (N, N·m), validated by [`check_wrench`].
 pub fn check_task_wrench(i: usize, t: &Vector6<f64>) -> Result<(), MetricError> {
-    if t.iter().any(|x| !x.is_finite()) {
-        return Err(MetricError::invalid(
-            format!("task[{i}]"),
-            "all entries must be finite numbers",
-        ));
-    }
+    check_wrench(t).map_err(|reason| MetricError::invalid(format!("task[{i}]"), reason))
+}
+
+/// Why a task wrench cannot be used, if it cannot: an entry that is not a number within
+/// ±[`numbers::MAX_FORCE`] (beyond it the wrench's norm, and so its direction, overflows), or
+/// the zero wrench, which has no direction.
+pub fn check_wrench(t: &Vector6<f64>) -> Result<(), String> {
+    numbers::check_all(t.as_slice(), Quantity::Force)?;
     if t.norm() == 0.0 {
-        return Err(MetricError::invalid(
-            format!("task[{i}]"),
-            "a task wrench must not be zero (it has no direction)",
-        ));
+        return Err("a task wrench must not be zero (it has no direction)".into());
     }
     Ok(())
 }

@@ -15,6 +15,7 @@ mod grid;
 mod load;
 mod mass;
 mod mesh;
+mod parse;
 mod query;
 mod repair;
 mod sample;
@@ -22,7 +23,9 @@ pub mod shapes;
 
 pub use error::ObjectError;
 pub use grid::{DistanceGrid, EXACT_BAND};
-pub use load::{load_mesh, LoadedMesh, MAX_MESH_FILE_BYTES};
+pub use load::{
+    load_mesh, load_mesh_scaled, LoadedMesh, MAX_COORDINATE, MAX_MESH_FILE_BYTES, MIN_EXTENT,
+};
 pub use mass::MassProperties;
 pub use mesh::TriangleMesh;
 pub use query::{Collider, ColliderContact, Deepest, ObjectShape, SurfacePoint};

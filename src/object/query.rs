@@ -112,6 +112,13 @@ fn spread_subset(points: &[Point3<f64>], count: usize) -> Vec<Point3<f64>> {
     chosen
 }
 
+/// Query points farther than this from an object's bounding box centre (m) are moved towards
+/// it onto a sphere of this radius before parry sees them: parry squares distances, which
+/// overflow for points beyond ~1e154 m. Objects are at most a few thousand kilometres across
+/// ([`crate::numbers::MAX_LENGTH`]), so the nearest face seen from there is the nearest face
+/// seen from the point itself to within that sphere's angular resolution.
+const FAR: f64 = 1e9;
+
 impl Collider {
     /// The convex hull of `points`, computed once here, with the points its penetration is
     /// measured at.
@@ -143,8 +150,28 @@ impl Collider {
         }
     }
 
-    /// Calls `f` with the collider as a parry shape (`None` for a degenerate hull).
+    /// Whether every size and point is a finite number (a collider that is not is never
+    /// handed to parry).
+    fn is_finite(&self) -> bool {
+        match self {
+            Collider::Sphere { radius } => radius.is_finite(),
+            Collider::Capsule {
+                half_length,
+                radius,
+            } => half_length.is_finite() && radius.is_finite(),
+            Collider::Box { half_extents } => half_extents.iter().all(|x| x.is_finite()),
+            Collider::ConvexHull { points, .. } => {
+                points.iter().all(|p| p.iter().all(|x| x.is_finite()))
+            }
+        }
+    }
+
+    /// Calls `f` with the collider as a parry shape (`None` for a degenerate hull, and for a
+    /// collider that is not a number).
     fn with_shape<R>(&self, f: impl FnOnce(&dyn Shape) -> R) -> Option<R> {
+        if !self.is_finite() {
+            return None;
+        }
         Some(match self {
             Collider::Sphere { radius } => f(&Ball::new(*radius)),
             Collider::Capsule {
@@ -197,7 +224,9 @@ impl Collider {
         prediction: f64,
     ) -> Option<ColliderContact> {
         let ((a, ra), (b, rb)) = (self.bounding_sphere(), other.bounding_sphere());
-        if (pose * a - other_pose * b).norm() > ra + rb + prediction {
+        let gap = (pose * a - other_pose * b).norm() - (ra + rb);
+        // Also apart for poses that are not numbers.
+        if gap > prediction || gap.is_nan() {
             return None;
         }
         if let (Some(x), Some(y)) = (self.swept_segment(pose), other.swept_segment(other_pose)) {
@@ -343,6 +372,20 @@ pub struct ColliderContact {
     pub distance: f64,
 }
 
+/// The mesh's vertices rounded to the nearest multiple of `q = 2^(⌊log₂ d⌋ − 52)`, `d` its
+/// bounding-box diagonal: at most half an ulp at the mesh's own scale, so no coordinate of the
+/// size of the mesh changes, while coordinates much smaller than it (1e-320 next to 0.1) become
+/// multiples of `q`. parry's BVH bins triangles by `8 / (extent of their centres)`, which
+/// overflows (and indexes out of bounds) when two centres differ by a subnormal amount; on the
+/// grid, centres are equal or at least `q/2` apart.
+fn snapped(mesh: &TriangleMesh) -> Vec<Point3<f64>> {
+    let q = 2f64.powi(mesh.diagonal().log2().floor() as i32 - 52);
+    mesh.vertices
+        .iter()
+        .map(|v| v.map(|x| (x / q).round() * q))
+        .collect()
+}
+
 /// An object ready for queries: its repaired mesh in parry's BVH.
 pub struct ObjectShape {
     mesh: TriangleMesh,
@@ -357,13 +400,33 @@ pub struct ObjectShape {
 impl ObjectShape {
     /// Builds the BVH of a repaired mesh. `watertight` (from the [`super::RepairReport`]) enables
     /// the inside tests, computed with angle-weighted pseudo-normals (Bærentzen & Aanæs 2005).
+    /// A mesh without triangles, or with a coordinate that is not finite, is an error.
     pub fn new(mesh: TriangleMesh, watertight: bool) -> Result<Self, ObjectError> {
+        if mesh.triangles.is_empty() {
+            return Err(ObjectError::Unusable(
+                "an object needs at least one triangle",
+            ));
+        }
+        if mesh
+            .vertices
+            .iter()
+            .any(|v| v.iter().any(|x| !x.is_finite()))
+        {
+            return Err(ObjectError::Unusable(
+                "an object's vertices must be finite numbers",
+            ));
+        }
+        if mesh.diagonal() < super::MIN_EXTENT {
+            return Err(ObjectError::Unusable(
+                "an object must be at least a micrometre across",
+            ));
+        }
         let flags = if watertight {
             TriMeshFlags::ORIENTED
         } else {
             TriMeshFlags::empty()
         };
-        let trimesh = TriMesh::with_flags(mesh.vertices.clone(), mesh.triangles.clone(), flags)
+        let trimesh = TriMesh::with_flags(snapped(&mesh), mesh.triangles.clone(), flags)
             .map_err(|_| ObjectError::NotWatertight("a BVH"))?;
         let mut shape = ObjectShape {
             bounds: mesh.bounds(),
@@ -399,10 +462,12 @@ impl ObjectShape {
     }
 
     /// The closest surface point and the signed distance of `p`, negative inside (meaningful
-    /// for watertight meshes, whose BVH carries pseudo-normals): one BVH descent for both.
+    /// for watertight meshes, whose BVH carries pseudo-normals): one BVH descent for both;
+    /// a point farther than [`FAR`] is projected from there.
     fn project(&self, p: &Point3<f64>) -> (SurfacePoint, f64) {
-        let (projection, (triangle, _)) =
-            self.trimesh.project_local_point_and_get_location(p, false);
+        let (projection, (triangle, _)) = self
+            .trimesh
+            .project_local_point_and_get_location(&self.within_reach(p), false);
         let triangle = triangle as usize;
         let distance = (projection.point - p).norm();
         let point = SurfacePoint {
@@ -419,6 +484,23 @@ impl ObjectShape {
                 distance
             },
         )
+    }
+
+    /// `p`, or for a point farther than [`FAR`] from the bounding box's centre the point at that
+    /// distance in its direction (the centre's +x side for a point that is not a number).
+    fn within_reach(&self, p: &Point3<f64>) -> Point3<f64> {
+        let [lo, hi] = self.bounds;
+        let centre = nalgebra::center(&lo, &hi);
+        let d = p - centre;
+        if d.norm() <= FAR {
+            return *p;
+        }
+        // Divide by the largest entry first: the norm of a point at 1e200 overflows.
+        let direction = (d / d.amax())
+            .try_normalize(0.0)
+            .filter(|u| u.iter().all(|x| x.is_finite()))
+            .unwrap_or_else(Vector3::x);
+        centre + direction * FAR
     }
 
     /// Whether `p` is inside the solid (watertight meshes only).
@@ -442,6 +524,14 @@ impl ObjectShape {
         direction: &Vector3<f64>,
         max_distance: f64,
     ) -> Option<SurfacePoint> {
+        // Rays from beyond reach, or that are not numbers, are not handed to parry.
+        let [lo, hi] = self.bounds;
+        let reachable = (origin - nalgebra::center(&lo, &hi)).norm() <= FAR
+            && direction.norm().is_finite()
+            && max_distance.is_finite();
+        if !reachable {
+            return None;
+        }
         let ray = Ray::new(*origin, *direction);
         let hit = self
             .trimesh
@@ -469,7 +559,8 @@ impl ObjectShape {
         pose: &Isometry3<f64>,
         prediction: f64,
     ) -> Option<SurfacePoint> {
-        if self.box_clearance(collider, pose) > prediction {
+        let clearance = self.box_clearance(collider, pose);
+        if clearance > prediction || prediction.is_nan() {
             return None;
         }
         let found = collider
@@ -508,8 +599,15 @@ impl ObjectShape {
 
     /// A lower bound of the gap between a collider at `pose` and the object: the distance from
     /// the centre of the collider's bounding sphere to the object's bounding box, less the
-    /// sphere's radius (≤ 0 when they may touch).
+    /// sphere's radius (≤ 0 when they may touch). A pose or collider that is not a number is
+    /// infinitely far.
     fn box_clearance(&self, collider: &Collider, pose: &Isometry3<f64>) -> f64 {
+        let finite = pose.translation.vector.iter().all(|x| x.is_finite())
+            && pose.rotation.coords.iter().all(|x| x.is_finite())
+            && collider.is_finite();
+        if !finite {
+            return f64::INFINITY;
+        }
         let (centre, radius) = collider.bounding_sphere();
         self.box_distance(&(pose * centre)) - radius
     }
@@ -534,6 +632,9 @@ impl ObjectShape {
     /// others. On an open mesh, which has no inside, it is parry's two-sided contact depth with
     /// the triangles.
     pub fn penetration(&self, collider: &Collider, pose: &Isometry3<f64>) -> f64 {
+        if self.box_clearance(collider, pose) > 0.0 {
+            return 0.0;
+        }
         if !self.watertight {
             return collider
                 .with_shape(|shape| {
