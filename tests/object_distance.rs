@@ -276,3 +276,32 @@ fn open_meshes_have_no_grid_and_keep_the_two_sided_contact_depth() {
     assert!(touching >= 5, "{touching}");
     assert!(shape.deepest_point(&tip, &Isometry3::identity()).is_none());
 }
+
+#[test]
+fn thin_and_sliver_objects_keep_the_grid_near_its_node_target() {
+    // A 44 km × 60 mm × 40 mm box (one vertex of a 100 mm box moved 44 km away, found by
+    // fuzzing: its grid once had 24 million nodes) and a 0.1 mm thin plate.
+    let mut sliver = shapes::cuboid(0.05, 0.03, 0.02);
+    let far = sliver
+        .vertices
+        .iter()
+        .position(|v| v.y == 0.0)
+        .expect("a vertex on the bottom face");
+    sliver.vertices[far].y = -44_487.0;
+    for mesh in [sliver, shapes::cuboid(0.1, 0.1, 5e-5)] {
+        let shape = shape_of(&mesh);
+        if let Some(grid) = shape.distance_grid() {
+            assert!(grid.nodes() <= 600_000, "{} nodes", grid.nodes());
+        }
+        // Bounds (from the grid or the exact fallback) still hold the exact distance.
+        for p in [Point3::new(0.0, 0.03, 0.0), Point3::new(0.0, 0.03, 0.03)] {
+            let exact = shape.signed_distance(&p).unwrap();
+            if let Some([lo, hi]) = shape.distance_bounds(&p) {
+                assert!(
+                    lo <= exact + 1e-9 && exact <= hi + 1e-9,
+                    "{lo} {exact} {hi}"
+                );
+            }
+        }
+    }
+}

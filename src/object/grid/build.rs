@@ -59,6 +59,35 @@ pub(super) fn values(lattice: &Lattice, near: f64, shell: f64, mesh: &TriangleMe
         .collect()
 }
 
+/// How many node tests [`rasterise`] makes at most: the nodes in the triangles' bounding boxes
+/// grown by `near`.
+pub(super) fn raster_work(lattice: &Lattice, near: f64, mesh: &TriangleMesh) -> usize {
+    (0..mesh.triangles.len())
+        .map(|t| {
+            grown_box(lattice, near, &mesh.corners(t))
+                .map(|r| r.len())
+                .iter()
+                .product::<usize>()
+        })
+        .fold(0usize, usize::saturating_add)
+}
+
+/// The node ranges along x, y, z in the bounding box of a triangle's corners grown by `near`
+/// (a little wider, so that rounding loses none of the nodes).
+fn grown_box(
+    lattice: &Lattice,
+    near: f64,
+    corners: &[Point3<f64>; 3],
+) -> [std::ops::Range<usize>; 3] {
+    let reach = near * (1.0 + 1e-9);
+    let [a, b, c] = corners;
+    [0, 1, 2].map(|k| {
+        let lo = a[k].min(b[k]).min(c[k]) - reach;
+        let hi = a[k].max(b[k]).max(c[k]) + reach;
+        lattice.range(k, lo, hi)
+    })
+}
+
 /// Which nodes lie within `near` of a triangle: each triangle tests the nodes of its bounding
 /// box grown by `near` not yet found, first against its plane.
 fn rasterise(lattice: &Lattice, near: f64, mesh: &TriangleMesh) -> Vec<bool> {
@@ -66,13 +95,10 @@ fn rasterise(lattice: &Lattice, near: f64, mesh: &TriangleMesh) -> Vec<bool> {
     let reach = near * (1.0 + 1e-9);
     let mut found = vec![false; lattice.len()];
     for t in 0..mesh.triangles.len() {
-        let [a, b, c] = mesh.corners(t);
+        let corners = mesh.corners(t);
+        let [a, b, c] = corners;
         let normal = (b - a).cross(&(c - a)).normalize();
-        let [rx, ry, rz] = [0, 1, 2].map(|k| {
-            let lo = a[k].min(b[k]).min(c[k]) - reach;
-            let hi = a[k].max(b[k]).max(c[k]) + reach;
-            lattice.range(k, lo, hi)
-        });
+        let [rx, ry, rz] = grown_box(lattice, near, &corners);
         for k in rz {
             for j in ry.clone() {
                 for i in rx.clone() {

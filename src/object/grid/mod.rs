@@ -54,6 +54,32 @@ const MIN_SPACING: f64 = 2.5e-4;
 /// the object get bounds from the grid, those farther from the box's own distance.
 const MIN_MARGIN: f64 = 0.02;
 
+/// The node tests rasterising may take per node of the grid's target size ([`TARGET_NODES`]).
+const RASTER_WORK_PER_NODE: usize = 32;
+
+/// The node tests rasterising may take per triangle, in addition.
+const RASTER_WORK_PER_TRIANGLE: usize = 256;
+
+/// The spacing `h`, margin and nodes per axis of the grid over a box of size `extent`: the
+/// margin is `max(MIN_MARGIN, 4h)`, and `h ≥ MIN_SPACING` the smallest (to a few per cent) for
+/// which the grid has at most `TARGET_NODES` nodes. The node count `Π ((e_k + 2m)/h + 1)`
+/// falls as `h` grows; the first guess `h = (V/TARGET_NODES)^⅓` from the box grown by
+/// `MIN_MARGIN` is exact for boxes much larger than the margin, and grows by the count's
+/// excess for thin or flat ones (whose cross-section keeps at least 9 nodes per axis).
+fn lattice_size(extent: &Vector3<f64>) -> (f64, f64, [usize; 3]) {
+    let volume = (extent + Vector3::repeat(2.0 * MIN_MARGIN)).product();
+    let mut spacing = (volume / TARGET_NODES).cbrt().max(MIN_SPACING);
+    loop {
+        let margin = MIN_MARGIN.max(4.0 * spacing);
+        let dims = [0, 1, 2].map(|k| ((extent[k] + 2.0 * margin) / spacing).ceil() as usize + 1);
+        let nodes = dims.iter().map(|&d| d as f64).product::<f64>();
+        if nodes <= 1.1 * TARGET_NODES || !spacing.is_finite() {
+            return (spacing, margin, dims);
+        }
+        spacing *= (nodes / TARGET_NODES).cbrt().max(1.02);
+    }
+}
+
 /// The bits of a node not computed yet (a NaN, which no distance is).
 const UNKNOWN: u32 = 0x7fc0_0000;
 
@@ -75,31 +101,36 @@ pub struct DistanceGrid {
 }
 
 impl DistanceGrid {
-    /// Builds the grid of a repaired watertight mesh (`None` for a mesh without triangles).
+    /// Builds the grid of a repaired watertight mesh: `None` for a mesh without triangles, and
+    /// for one whose triangles would test more than [`RASTER_WORK_PER_NODE`] nodes per node of
+    /// the grid on average, plus [`RASTER_WORK_PER_TRIANGLE`] per triangle (long slivers
+    /// crossing the grid), whose queries are then all exact.
     pub(crate) fn new(mesh: &TriangleMesh) -> Option<DistanceGrid> {
         if mesh.triangles.is_empty() {
             return None;
         }
         let [lo, hi] = mesh.bounds();
         let extent = hi - lo;
-        let volume = (extent + Vector3::repeat(2.0 * MIN_MARGIN)).product();
-        let spacing = (volume / TARGET_NODES).cbrt().max(MIN_SPACING);
-        let margin = MIN_MARGIN.max(4.0 * spacing);
+        let (spacing, margin, dims) = lattice_size(&extent);
         let origin = lo - Vector3::repeat(margin);
-        let dims = extent.map(|e| ((e + 2.0 * margin) / spacing).ceil() as usize + 1);
         let half_diagonal = 0.5 * 3f64.sqrt() * spacing;
         let lattice = build::Lattice {
             origin,
             spacing,
-            dims: [dims.x, dims.y, dims.z],
+            dims,
         };
+        let work_budget = RASTER_WORK_PER_NODE * TARGET_NODES as usize
+            + RASTER_WORK_PER_TRIANGLE * mesh.triangles.len();
+        if build::raster_work(&lattice, 2.0 * half_diagonal, mesh) > work_budget {
+            return None;
+        }
         let values = build::values(&lattice, 2.0 * half_diagonal, EXACT_BAND, mesh);
         // The largest |φ| in the grid is below its diagonal.
         let largest = (extent + Vector3::repeat(2.0 * margin)).norm();
         Some(DistanceGrid {
             origin,
             spacing,
-            dims: lattice.dims,
+            dims,
             values: values.into_iter().map(AtomicU32::new).collect(),
             half_diagonal,
             rounding: largest * f32::EPSILON as f64 + f64::EPSILON,
