@@ -177,7 +177,8 @@ fn jacobians_match_finite_differences() {
 
 #[test]
 fn bad_mjcf_is_a_clear_error() {
-    let dir = std::env::temp_dir().join(format!("tendongrasp-mjcf-{}", std::process::id()));
+    let dir = std::path::Path::new(env!("CARGO_TARGET_TMPDIR"))
+        .join(format!("tendongrasp-mjcf-{}", std::process::id()));
     std::fs::create_dir_all(&dir).unwrap();
     let cases = [
         (
@@ -260,7 +261,8 @@ fn hand_fk_command_prints_mujocos_poses() {
     let reference: serde_json::Value =
         serde_json::from_str(include_str!("data/mujoco_fk_reference.json")).unwrap();
     let config = &reference["models"][0]["configs"][1];
-    let joints = std::env::temp_dir().join(format!("tendongrasp-fk-{}.json", std::process::id()));
+    let joints = std::path::Path::new(env!("CARGO_TARGET_TMPDIR"))
+        .join(format!("tendongrasp-fk-{}.json", std::process::id()));
     std::fs::write(&joints, config["joints"].to_string()).unwrap();
     let fk = || {
         std::process::Command::new(env!("CARGO_BIN_EXE_tendongrasp"))
@@ -497,7 +499,8 @@ fn geoms_match_mujoco_in_shape_pose_and_mesh_extent() {
 #[test]
 fn pads_come_from_sites_a_sidecar_or_the_collision_geometry() {
     use tendongrasp::hand::{GeomShape, PadSource};
-    let dir = std::env::temp_dir().join(format!("tendongrasp-pads-{}", std::process::id()));
+    let dir = std::path::Path::new(env!("CARGO_TARGET_TMPDIR"))
+        .join(format!("tendongrasp-pads-{}", std::process::id()));
     std::fs::create_dir_all(&dir).unwrap();
     // A one-link finger: a capsule along z, flexing about x.
     let finger = r#"<mujoco><compiler angle="radian"/><worldbody><body name="link">

@@ -28,7 +28,8 @@ const ARM_MJCF: &str = r#"<mujoco><compiler angle="radian" eulerseq="XYZ"/><worl
   </body></body></worldbody></mujoco>"#;
 
 fn write(name: &str, text: &str) -> std::path::PathBuf {
-    let dir = std::env::temp_dir().join(format!("tendongrasp-urdf-{}", std::process::id()));
+    let dir = std::path::Path::new(env!("CARGO_TARGET_TMPDIR"))
+        .join(format!("tendongrasp-urdf-{}", std::process::id()));
     std::fs::create_dir_all(&dir).unwrap();
     let path = dir.join(name);
     std::fs::write(&path, text).unwrap();

@@ -9,7 +9,7 @@ use tendongrasp::object::{load_mesh, Collider, ObjectShape, TriangleMesh};
 use tendongrasp::task::Task;
 
 fn folder(test: &str) -> PathBuf {
-    let dir = std::env::temp_dir().join(format!(
+    let dir = std::path::Path::new(env!("CARGO_TARGET_TMPDIR")).join(format!(
         "tendongrasp-hostile-files-{}-{test}",
         std::process::id()
     ));

@@ -8,7 +8,7 @@ use tendongrasp::hand::{load_hand, HandState, MAX_MJCF_BYTES};
 
 /// A fresh folder for one test's files.
 fn folder(test: &str) -> PathBuf {
-    let dir = std::env::temp_dir().join(format!(
+    let dir = std::path::Path::new(env!("CARGO_TARGET_TMPDIR")).join(format!(
         "tendongrasp-hostile-hands-{}-{test}",
         std::process::id()
     ));

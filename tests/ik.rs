@@ -251,7 +251,8 @@ fn residual_jacobian_matches_finite_differences() {
 
 #[test]
 fn fit_command_writes_the_grasp_and_keeps_existing_files() {
-    let dir = std::env::temp_dir().join(format!("tendongrasp-fit-{}", std::process::id()));
+    let dir = std::path::Path::new(env!("CARGO_TARGET_TMPDIR"))
+        .join(format!("tendongrasp-fit-{}", std::process::id()));
     std::fs::create_dir_all(&dir).unwrap();
     let out = dir.join("pinch.json");
     let _ = std::fs::remove_file(&out);

@@ -147,5 +147,6 @@ mod tests {
             .unwrap_err()
             .to_string();
         assert!(e.contains("line 3") && e.contains("latin1.txt"), "{e}");
+        std::fs::remove_dir_all(&dir).ok();
     }
 }

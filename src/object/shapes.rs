@@ -450,19 +450,13 @@ pub fn files(object: &BundledObject) -> Result<(String, String), super::ObjectEr
     ))
 }
 
-/// The mesh an OBJ text reads back as.
+/// The mesh an OBJ text reads back as (the loader's parser, in memory).
 fn reread(text: &str) -> Result<TriangleMesh, super::ObjectError> {
-    let dir = std::env::temp_dir().join(format!("tendongrasp-shapes-{}", std::process::id()));
-    std::fs::create_dir_all(&dir).map_err(|cause| super::ObjectError::Io {
-        path: dir.clone(),
-        cause,
-    })?;
-    let path = dir.join("object.obj");
-    std::fs::write(&path, text).map_err(|cause| super::ObjectError::Io {
-        path: path.clone(),
-        cause,
-    })?;
-    Ok(super::load_mesh(&path, 1.0)?.mesh)
+    super::parse::obj(text.as_bytes()).map_err(|(at, message)| super::ObjectError::Malformed {
+        path: "generated OBJ text".into(),
+        at,
+        message,
+    })
 }
 
 /// A Markdown table row for `objects/README.md`: name, description, size (mm), triangles,
