@@ -398,3 +398,98 @@ fn messages_name_the_line_and_the_field() {
     );
     assert_eq!(stderr.matches("exceeds").count(), 1, "{stderr}");
 }
+
+/// Copies the bundled Shadow hand, bottle and pinch grasp (with its targets) into `dir`, laid
+/// out as in the project, and returns the grasp's path.
+fn pinch_copy(dir: &Path) -> PathBuf {
+    let root = Path::new(env!("CARGO_MANIFEST_DIR"));
+    for (folder, name) in [
+        ("hands", "shadow_hand.xml"),
+        ("objects", "bottle.obj"),
+        ("objects", "bottle.json"),
+        ("grasps", "shadow_pinch_bottle.json"),
+        ("grasps", "shadow_pinch_bottle.targets.json"),
+    ] {
+        std::fs::create_dir_all(dir.join(folder)).unwrap();
+        std::fs::copy(root.join(folder).join(name), dir.join(folder).join(name)).unwrap();
+    }
+    dir.join("grasps/shadow_pinch_bottle.json")
+}
+
+#[test]
+fn no_output_is_written_over_a_file_the_command_read() {
+    let dir = folder("read-inputs");
+    let grasp = pinch_copy(&dir);
+    let hand = dir.join("hands/shadow_hand.xml");
+    let sidecar = write(
+        &dir.join("hands"),
+        "shadow_hand.passive.json",
+        "{\"rigid\": []}",
+    );
+    let object = dir.join("objects/bottle.obj");
+    let before: Vec<Vec<u8>> = [&hand, &sidecar, &object]
+        .iter()
+        .map(|p| std::fs::read(p).unwrap())
+        .collect();
+    let s = |p: &Path| p.to_str().unwrap().to_string();
+    // Files no flag names: the hand's sidecar, the grasp file's hand and object.
+    let fit = |out: &Path| {
+        tendongrasp(&[
+            "fit",
+            "--hand",
+            &s(&hand),
+            "--object",
+            &s(&object),
+            "--targets",
+            &s(&dir.join("grasps/shadow_pinch_bottle.targets.json")),
+            "--out",
+            &s(out),
+            "--force",
+        ])
+    };
+    fails_with(&fit(&sidecar), &["shadow_hand.passive.json", "an input"]);
+    for target in [&hand, &object] {
+        let plot = tendongrasp(&[
+            "forces",
+            "--grasp",
+            &s(&grasp),
+            "--plot",
+            &s(target),
+            "--force",
+        ]);
+        fails_with(&plot, &["an input"]);
+    }
+    let after: Vec<Vec<u8>> = [&hand, &sidecar, &object]
+        .iter()
+        .map(|p| std::fs::read(p).unwrap())
+        .collect();
+    assert!(before == after, "an input was overwritten");
+}
+
+#[cfg(target_os = "linux")]
+#[test]
+fn pipes_and_devices_are_neither_read_nor_replaced() {
+    let dir = folder("special");
+    let fifo = dir.join("fifo");
+    let made = Command::new("mkfifo").arg(&fifo).status();
+    if !made.is_ok_and(|s| s.success()) {
+        eprintln!("skipped: mkfifo is not available");
+        return;
+    }
+    // A pipe with no writer: refused at once, not waited on.
+    let out = tendongrasp(&["hand", "info", fifo.to_str().unwrap()]);
+    fails_with(&out, &["fifo", "named pipe"]);
+    // Output over a pipe: refused, and the pipe stays a pipe.
+    let grasp = pinch_copy(&dir);
+    let out = tendongrasp(&[
+        "forces",
+        "--grasp",
+        grasp.to_str().unwrap(),
+        "--plot",
+        fifo.to_str().unwrap(),
+        "--force",
+    ]);
+    fails_with(&out, &["not a regular file"]);
+    use std::os::unix::fs::FileTypeExt;
+    assert!(std::fs::metadata(&fifo).unwrap().file_type().is_fifo());
+}

@@ -22,6 +22,9 @@ pub enum OutputError {
         /// Which input it is.
         role: String,
     },
+    /// The output path names something other than a regular file (a device, a pipe).
+    #[error("{0} is not a regular file: write the output to a file")]
+    NotAFile(PathBuf),
     /// The system refused.
     #[error("{path}: cannot write the file: {cause}")]
     Io {
@@ -39,6 +42,9 @@ pub fn check_output(
     inputs: &[(&str, &Path)],
     force: bool,
 ) -> Result<(), OutputError> {
+    if std::fs::metadata(output).is_ok_and(|m| !m.is_file()) {
+        return Err(OutputError::NotAFile(output.to_path_buf()));
+    }
     if let Ok(out) = output.canonicalize() {
         for (role, input) in inputs {
             if input.canonicalize().is_ok_and(|i| i == out) {
@@ -55,8 +61,19 @@ pub fn check_output(
     Ok(())
 }
 
-/// Writes `bytes` to `path` atomically (see the module's documentation).
+/// Writes `bytes` to `path` atomically (see the module's documentation). Refused when `path`
+/// is a file this process has read ([`super::read::was_read`]: whichever input named it) or
+/// names something other than a regular file (renaming over a device node would replace it).
 pub fn write_atomic(path: &Path, bytes: &[u8]) -> Result<(), OutputError> {
+    if super::read::was_read(path) {
+        return Err(OutputError::IsInput {
+            output: path.to_path_buf(),
+            role: "a file it read".into(),
+        });
+    }
+    if std::fs::metadata(path).is_ok_and(|m| !m.is_file()) {
+        return Err(OutputError::NotAFile(path.to_path_buf()));
+    }
     let io = |cause| OutputError::Io {
         path: path.to_path_buf(),
         cause,

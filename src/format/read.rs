@@ -4,10 +4,39 @@
 //! while it is read report 0 bytes or a wrong size. So the reader asks for at most `limit + 1`
 //! bytes and fails once it has more than `limit`: memory stays at most the limit whatever the
 //! path names. Text files must be UTF-8; the error names the line of the first byte that is not.
+//! A named pipe is refused before it is opened (opening one waits for a writer), and every file
+//! read is remembered, so that no output is written over it.
 
 use std::io::Read;
 use std::path::{Path, PathBuf};
+use std::sync::Mutex;
 use thiserror::Error;
+
+/// Every file this process has read, as canonical paths: outputs are never written over them
+/// (see [`super::output::write_atomic`]), whichever input named them (an include, a mesh asset,
+/// a sidecar, a grasp file's hand).
+static READ: Mutex<Vec<PathBuf>> = Mutex::new(Vec::new());
+
+/// Whether this process has read the file at `path` (compared as canonical paths).
+pub fn was_read(path: &Path) -> bool {
+    path.canonicalize().is_ok_and(|p| {
+        READ.lock()
+            .unwrap_or_else(|poisoned| poisoned.into_inner())
+            .contains(&p)
+    })
+}
+
+/// Whether `path` names a named pipe or a socket: opening one waits for a writer.
+#[cfg(unix)]
+fn is_pipe(path: &Path) -> bool {
+    use std::os::unix::fs::FileTypeExt;
+    std::fs::metadata(path).is_ok_and(|m| m.file_type().is_fifo() || m.file_type().is_socket())
+}
+
+#[cfg(not(unix))]
+fn is_pipe(_: &Path) -> bool {
+    false
+}
 
 /// A file could not be read, is larger than its kind's limit, or is not text.
 #[derive(Debug, Error)]
@@ -49,7 +78,18 @@ pub fn read_bytes(path: &Path, limit: u64, kind: &'static str) -> Result<Vec<u8>
         path: path.to_path_buf(),
         cause,
     };
+    if is_pipe(path) {
+        return Err(io(std::io::Error::other(
+            "a named pipe or socket, not a file: save its content to a file and pass that",
+        )));
+    }
     let file = std::fs::File::open(path).map_err(io)?;
+    if let Ok(canonical) = path.canonicalize() {
+        let mut read = READ.lock().unwrap_or_else(|poisoned| poisoned.into_inner());
+        if !read.contains(&canonical) {
+            read.push(canonical);
+        }
+    }
     let mut bytes = Vec::new();
     file.take(limit.saturating_add(1))
         .read_to_end(&mut bytes)
