@@ -399,7 +399,7 @@ fn messages_name_the_line_and_the_field() {
     assert_eq!(stderr.matches("exceeds").count(), 1, "{stderr}");
 }
 
-/// Copies the bundled Shadow hand, bottle and pinch grasp (with its targets) into `dir`, laid
+/// Copies the bundled Shadow hand, bottle, support task and pinch grasp (with its targets) into `dir`, laid
 /// out as in the project, and returns the grasp's path.
 fn pinch_copy(dir: &Path) -> PathBuf {
     let root = Path::new(env!("CARGO_MANIFEST_DIR"));
@@ -409,6 +409,7 @@ fn pinch_copy(dir: &Path) -> PathBuf {
         ("objects", "bottle.json"),
         ("grasps", "shadow_pinch_bottle.json"),
         ("grasps", "shadow_pinch_bottle.targets.json"),
+        ("tasks", "support.toml"),
     ] {
         std::fs::create_dir_all(dir.join(folder)).unwrap();
         std::fs::copy(root.join(folder).join(name), dir.join(folder).join(name)).unwrap();
@@ -492,4 +493,57 @@ fn pipes_and_devices_are_neither_read_nor_replaced() {
     fails_with(&out, &["not a regular file"]);
     use std::os::unix::fs::FileTypeExt;
     assert!(std::fs::metadata(&fifo).unwrap().file_type().is_fifo());
+}
+
+#[test]
+fn grasp_files_name_the_field_that_is_wrong() {
+    let dir = folder("grasp-fields");
+    let grasp = pinch_copy(&dir);
+    let original: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(&grasp).unwrap()).unwrap();
+    let variant = |name: &str, edit: &dyn Fn(&mut serde_json::Value)| {
+        let mut g = original.clone();
+        edit(&mut g);
+        write(&dir.join("grasps"), name, g.to_string())
+    };
+    let score = |path: &Path| tendongrasp(&["score", "--grasp", path.to_str().unwrap()]);
+    // Paths the grasp file names: the file and the field.
+    for (field, value) in [
+        ("hand", "../hands/nosuch.xml"),
+        ("object", ""),
+        ("task", "nosuch.toml"),
+    ] {
+        let g = variant(&format!("missing-{field}.json"), &|g| {
+            g[field] = value.into()
+        });
+        fails_with(&score(&g), &[&format!("missing-{field}.json"), field]);
+    }
+    // A pad of another body, and scores that are not scores.
+    let g = variant("pad.json", &|g| {
+        g["contacts"][0]["pad"] = "th_distal_pad".into()
+    });
+    fails_with(
+        &score(&g),
+        &["contacts[0].pad", "th_distal_pad", "rh_thdistal"],
+    );
+    for (name, scores) in [
+        ("scores-text.json", serde_json::json!("bad")),
+        ("scores-list.json", serde_json::json!([])),
+        ("scores-quality.json", serde_json::json!({"quality": "x"})),
+    ] {
+        let g = variant(name, &|g| g["scores"] = scores.clone());
+        fails_with(&score(&g), &[name, "scores"]);
+    }
+    // A contact 10 m away: scored, with warnings naming the contact.
+    let g = variant("far.json", &|g| g["contacts"][0]["point"][0] = 10.0.into());
+    let out = score(&g);
+    assert_eq!(out.status.code(), Some(0));
+    let stderr = String::from_utf8_lossy(&out.stderr);
+    assert!(
+        stderr.contains("contacts[0]: the point is")
+            && stderr.contains("from the object's surface"),
+        "{stderr}"
+    );
+    // The bundled grasp itself draws no warning.
+    assert!(score(&grasp).stderr.is_empty());
 }

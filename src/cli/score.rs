@@ -7,8 +7,9 @@ use clap::Args;
 use serde_json::{json, Value};
 use std::path::{Path, PathBuf};
 use tendongrasp::grasp::{
-    actuator_names, detect_contacts, explain_zero, explicit_contacts, resolve, score, scores_json,
-    GraspFile, MetricSettings, Scene, SceneContact, Score, DEFAULT_CONTACT_TOLERANCE,
+    actuator_names, detect_contacts, explain_zero, explicit_contact_warnings, explicit_contacts,
+    resolve, score, scores_json, GraspFile, MetricSettings, Scene, SceneContact, Score,
+    DEFAULT_CONTACT_TOLERANCE,
 };
 use tendongrasp::task::Task;
 
@@ -54,7 +55,11 @@ impl GraspInput {
             Some(specs) => explicit_contacts(&scene, specs).map_err(|e| e.in_file(path))?,
             None => detect_contacts(&scene, self.tolerance),
         };
-        for w in scene.all_warnings() {
+        let contact_warnings = match &grasp.contacts {
+            Some(_) => explicit_contact_warnings(&scene, &contacts, self.tolerance),
+            None => Vec::new(),
+        };
+        for w in scene.all_warnings().chain(&contact_warnings) {
             eprintln!("warning: {}: {w}", path.display());
         }
         let mut settings = grasp.metric.clone().unwrap_or_default();
@@ -106,7 +111,11 @@ pub fn run(args: ScoreArgs) -> anyhow::Result<()> {
             path.display()
         ),
     };
-    let task = Task::load(&task_spec)?;
+    let task = match (&args.task, &grasp.task) {
+        (None, Some(_)) => Task::load(&task_spec)
+            .with_context(|| format!("{}: task (relative to the grasp file)", path.display()))?,
+        _ => Task::load(&task_spec)?,
+    };
     let context = || path.display().to_string();
     let result = score(&scene, contacts, &settings, &task).with_context(context)?;
     let explanation = match result.quality.limiting_task {

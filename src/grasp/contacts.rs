@@ -111,6 +111,54 @@ pub fn max_penetration(scene: &Scene) -> f64 {
     )
 }
 
+/// Warnings about explicit contacts (`contacts[k]` of a grasp file) that are not where a
+/// contact can be: a point farther than `tolerance` from the object's surface, or from every
+/// collision geom of its body.
+pub fn explicit_contact_warnings(
+    scene: &Scene,
+    contacts: &[SceneContact],
+    tolerance: f64,
+) -> Vec<String> {
+    let model = &scene.world.hand;
+    let mut warnings = Vec::new();
+    for (k, c) in contacts.iter().enumerate() {
+        let in_object = scene
+            .world
+            .object_pose
+            .inverse_transform_point(&Point3::from(c.point));
+        let off_surface = scene.world.object.closest_point(&in_object).distance;
+        if off_surface > tolerance {
+            warnings.push(format!(
+                "contacts[{k}]: the point is {:.3} mm from the object's surface (tolerance {:.3} mm)",
+                off_surface * 1e3,
+                tolerance * 1e3
+            ));
+        }
+        let point = crate::object::Collider::Sphere { radius: 0.0 };
+        let at = Isometry3::translation(c.point.x, c.point.y, c.point.z);
+        let off_body = (0..model.geoms.len())
+            .filter(|&g| model.geoms[g].body == c.body && model.geoms[g].collision)
+            .filter_map(|g| {
+                let collider = model.colliders[g].as_ref()?;
+                let pose = scene.base_pose * scene.state.geom_pose(model, g);
+                Some(
+                    point
+                        .contact_with(&at, collider, &pose, f64::INFINITY)
+                        .map_or(f64::INFINITY, |c| c.distance.max(0.0)),
+                )
+            })
+            .fold(None, |m: Option<f64>, d| Some(m.map_or(d, |m| m.min(d))));
+        if let Some(d) = off_body.filter(|d| *d > tolerance) {
+            warnings.push(format!(
+                "contacts[{k}]: the point is {:.3} mm from every collision geom of body `{}`",
+                d * 1e3,
+                model.bodies[c.body].name.as_deref().unwrap_or("(unnamed)")
+            ));
+        }
+    }
+    warnings
+}
+
 /// Explicit contacts from a grasp file, their bodies looked up by name (the hand's fixed root
 /// included, `world` for the hand file's world body).
 pub fn explicit_contacts(
@@ -132,12 +180,26 @@ pub fn explicit_contacts(
                 )
             })?;
             if let Some(pad) = &c.pad {
-                if !scene.world.hand.pads.iter().any(|p| &p.name == pad) {
+                let hand = &scene.world.hand;
+                let Some(found) = hand.pads.iter().find(|p| &p.name == pad) else {
                     return Err(GraspError::invalid(
                         &format!("contacts[{k}].pad"),
                         format!(
                             "{} has no pad `{pad}` (see `hand info`)",
                             scene.world.hand_path.display()
+                        ),
+                    ));
+                };
+                if found.body != body {
+                    return Err(GraspError::invalid(
+                        &format!("contacts[{k}].pad"),
+                        format!(
+                            "pad `{pad}` is on body `{}`, not on the contact's body `{}`",
+                            hand.bodies[found.body]
+                                .name
+                                .as_deref()
+                                .unwrap_or("(unnamed)"),
+                            c.body
                         ),
                     ));
                 }

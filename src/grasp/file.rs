@@ -258,6 +258,9 @@ impl GraspFile {
                 ));
             }
         }
+        if let Some(scores) = &self.scores {
+            check_scores(scores)?;
+        }
         if let Some(m) = &self.metric {
             if !(m.friction.is_finite() && m.friction >= 0.0) {
                 return Err(GraspError::invalid("metric.friction", "must be ≥ 0"));
@@ -276,6 +279,44 @@ impl GraspFile {
     pub fn to_json(&self) -> String {
         serde_json::to_string_pretty(self).expect("a grasp file serialises") + "\n"
     }
+}
+
+/// Checks a grasp file's `scores` (written by the tools, read back for `ik_residual` and by
+/// other tools): an object whose `quality`, `penetration` and `ik_residual`, where present, are
+/// numbers (`quality` may be null: the task was not possible), and whose `directions` and
+/// `contacts` are lists.
+fn check_scores(scores: &serde_json::Value) -> Result<(), GraspError> {
+    let Some(fields) = scores.as_object() else {
+        return Err(GraspError::invalid(
+            "scores",
+            "must be an object (the scores a tool recorded; remove it to re-score)",
+        ));
+    };
+    for (key, nullable) in [
+        ("quality", true),
+        ("penetration", false),
+        ("ik_residual", false),
+    ] {
+        match fields.get(key) {
+            None => {}
+            Some(v) if v.is_number() || (nullable && v.is_null()) => {}
+            Some(_) => {
+                return Err(GraspError::invalid(
+                    &format!("scores.{key}"),
+                    "must be a number",
+                ))
+            }
+        }
+    }
+    for key in ["directions", "contacts"] {
+        if fields.get(key).is_some_and(|v| !v.is_array()) {
+            return Err(GraspError::invalid(
+                &format!("scores.{key}"),
+                "must be a list",
+            ));
+        }
+    }
+    Ok(())
 }
 
 /// Deserialises JSON text of this module's formats; a failure names the field (`file` for the

@@ -18,8 +18,8 @@ pub use assemble::{
     passive_constraints, score, score_with, task_in_scene, GraspSolver, Score, FORCE_AXES,
 };
 pub use contacts::{
-    detect_contacts, explicit_contacts, max_penetration, pad_touches, SceneContact,
-    DEFAULT_CONTACT_TOLERANCE,
+    detect_contacts, explicit_contact_warnings, explicit_contacts, max_penetration, pad_touches,
+    SceneContact, DEFAULT_CONTACT_TOLERANCE,
 };
 pub use evaluate::{
     Candidate, Evaluation, EvaluationSettings, Rejection, Workspace, SEARCH_TARGET_ERROR,

@@ -34,9 +34,28 @@ impl Scene {
         object: Option<&Path>,
     ) -> Result<Scene, GraspError> {
         let in_file = |e: GraspError| e.in_file(grasp_path);
-        let hand_path = hand.map_or_else(|| resolve(grasp_path, &grasp.hand), Path::to_path_buf);
-        let object_path =
-            object.map_or_else(|| resolve(grasp_path, &grasp.object), Path::to_path_buf);
+        let named = |field: &str, value: &str| {
+            let path = resolve(grasp_path, value);
+            if value.is_empty() || !path.is_file() {
+                return Err(GraspError::invalid(
+                    field,
+                    format!(
+                        "`{value}` ({}) is not a file: paths are relative to the grasp file",
+                        path.display()
+                    ),
+                )
+                .in_file(grasp_path));
+            }
+            Ok(path)
+        };
+        let hand_path = match hand {
+            Some(h) => h.to_path_buf(),
+            None => named("hand", &grasp.hand)?,
+        };
+        let object_path = match object {
+            Some(o) => o.to_path_buf(),
+            None => named("object", &grasp.object)?,
+        };
         let world = World::from_files(
             &hand_path,
             &object_path,
