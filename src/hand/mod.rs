@@ -71,6 +71,11 @@ pub fn load_urdf(path: &Path) -> Result<HandModel, HandError> {
 /// Largest accepted sidecar file (`NAME.pads.json`, `NAME.passive.json`).
 pub const MAX_SIDECAR_BYTES: u64 = 1024 * 1024;
 
+/// The most collision geoms a hand may have: the self-collision pairs (and the IK's rows for
+/// them) grow with their square. Joints and actuators are bounded by the metric's
+/// [`crate::metric::MAX_JOINTS`] and [`crate::metric::MAX_ACTUATORS`].
+pub const MAX_COLLISION_GEOMS: usize = 512;
+
 /// Reads a JSON sidecar of a hand file; errors name the sidecar and the field.
 pub(crate) fn read_sidecar<T: serde::de::DeserializeOwned>(path: &Path) -> Result<T, HandError> {
     let sidecar = |message: String| HandError::Sidecar {
@@ -85,6 +90,21 @@ pub(crate) fn read_sidecar<T: serde::de::DeserializeOwned>(path: &Path) -> Resul
 /// ([`find_pads`]) and the passive
 /// constraints of a sidecar `NAME.passive.json` ([`passive`]), added to the file's own.
 pub(crate) fn finish_model(model: &mut HandModel, path: &Path) -> Result<(), HandError> {
+    let collision_geoms = model.geoms.iter().filter(|g| g.collision).count();
+    for (what, count, limit) in [
+        ("joints", model.joints.len(), crate::metric::MAX_JOINTS),
+        ("actuators", model.actuators.len(), crate::metric::MAX_ACTUATORS),
+        ("collision geoms", collision_geoms, MAX_COLLISION_GEOMS),
+    ] {
+        if count > limit {
+            return Err(HandError::TooLarge {
+                path: path.display().to_string(),
+                what,
+                count,
+                limit,
+            });
+        }
+    }
     model.colliders = model
         .geoms
         .iter()
@@ -138,6 +158,18 @@ pub enum HandError {
         element: String,
         /// What is wrong and what to do.
         message: String,
+    },
+    /// More joints, actuators or collision geoms than a hand may have.
+    #[error("{path}: {count} {what}, more than the {limit} a hand may have")]
+    TooLarge {
+        /// The hand file.
+        path: String,
+        /// What there are too many of.
+        what: &'static str,
+        /// How many the file has.
+        count: usize,
+        /// The limit.
+        limit: usize,
     },
     /// A sidecar file (pads, passive constraints) that cannot be used.
     #[error("{path}: {message}")]
