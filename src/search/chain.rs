@@ -131,9 +131,49 @@ pub struct ChainOutcome {
     pub grasps: Vec<FoundGrasp>,
     /// Its counts.
     pub counts: Counts,
-    /// After each candidate it evaluated, the best Q of the valid grasps it had met (0 before
-    /// any).
-    pub best_by_step: Vec<f64>,
+    /// The best Q of the valid grasps it had met as it went.
+    pub trace: Trace,
+}
+
+/// A chain's anytime record: the best Q of the valid grasps it had met (0 before any) after
+/// its first 1, 2, 4, ... candidates and after its last; its size grows with the logarithm of
+/// the candidates, whatever the budget.
+#[derive(Debug, Clone, Default, PartialEq)]
+pub struct Trace {
+    /// Candidates evaluated.
+    pub candidates: u64,
+    /// The best Q after candidate 2^k, for k = 0, 1, ... while 2^k ≤ `candidates`.
+    pub at_powers_of_two: Vec<f64>,
+    /// The best Q after the last candidate.
+    pub last: f64,
+}
+
+impl Trace {
+    /// Records a candidate, after which the best Q met is `best`.
+    pub fn record(&mut self, best: f64) {
+        self.candidates += 1;
+        if self.candidates.is_power_of_two() {
+            self.at_powers_of_two.push(best);
+        }
+        self.last = best;
+    }
+
+    /// The best Q after the first `k` candidates, or after the last when the chain evaluated
+    /// fewer; `None` for `k` = 0, for a chain that evaluated none, and for a `k` between 1 and
+    /// the chain's count that is not a power of two (not recorded).
+    pub fn best_after(&self, k: u64) -> Option<f64> {
+        if k == 0 || self.candidates == 0 {
+            None
+        } else if k >= self.candidates {
+            Some(self.last)
+        } else if k.is_power_of_two() {
+            self.at_powers_of_two
+                .get(k.trailing_zeros() as usize)
+                .copied()
+        } else {
+            None
+        }
+    }
 }
 
 const T_START: f64 = 0.3;
@@ -170,7 +210,7 @@ pub fn run_chain(
     let inequalities = &context.evaluation.fit.inequalities;
     let types = context.types.len();
     let mut state = crate::hand::HandState::new(model);
-    let mut best_by_step = Vec::with_capacity(steps as usize);
+    let mut trace = Trace::default();
     let mut best_valid = 0.0f64;
     for step in 0..steps {
         if context.deadline.is_some_and(|d| Instant::now() >= d) {
@@ -283,7 +323,7 @@ pub fn run_chain(
         if let Some(q) = evaluation.valid_quality() {
             best_valid = best_valid.max(q);
         }
-        best_by_step.push(best_valid);
+        trace.record(best_valid);
         if evaluation.valid_quality().is_some() {
             let scene = &workspace.scene;
             let joints = model
@@ -319,7 +359,7 @@ pub fn run_chain(
     ChainOutcome {
         grasps: kept,
         counts,
-        best_by_step,
+        trace,
     }
 }
 

@@ -17,7 +17,7 @@ pub mod grasp_types;
 pub mod ranking;
 pub mod sampler;
 
-pub use chain::{Counts, FoundGrasp, Progress, Silent};
+pub use chain::{Counts, FoundGrasp, Progress, Silent, Trace};
 pub use grasp_types::{grasp_types, GraspType, Layout};
 pub use ranking::Diversity;
 
@@ -26,6 +26,7 @@ use crate::object::SurfaceSampler;
 use crate::task::Task;
 use chain::{run_chain, ChainContext};
 use rayon::prelude::*;
+use std::path::PathBuf;
 use std::sync::Arc;
 use std::time::{Duration, Instant};
 use thiserror::Error;
@@ -58,6 +59,20 @@ pub struct SearchSettings {
 /// A chain's default patience (steps).
 pub const DEFAULT_PATIENCE: u64 = 40;
 
+/// Largest budget (candidates): years of work for a hand at thousands of candidates a second,
+/// and each chain's steps stay below 2³², the room of a step in a candidate id
+/// ([`FoundGrasp::id`]).
+pub const MAX_BUDGET: u64 = 1_000_000_000;
+
+/// Most chains: far beyond any machine's cores (the chains are the unit of parallel work).
+pub const MAX_CHAINS: usize = 1024;
+
+/// Most grasps returned (each chain keeps up to 4 × this many).
+pub const MAX_TOP: usize = 1000;
+
+/// Longest time limit: a million seconds (about 11.6 days).
+pub const MAX_TIME_LIMIT: Duration = Duration::from_secs(1_000_000);
+
 impl SearchSettings {
     /// `synth`'s defaults for a budget and a seed: 16 chains, the best 10 grasps, every grasp
     /// type, point contacts with μ = 0.8, 1 mm penetration, `inequalities` kept by the fit (a
@@ -87,9 +102,13 @@ impl SearchSettings {
 pub enum SearchError {
     /// The hand offers no grasp type (fewer than two digits with pads).
     #[error(
-        "the hand has no grasp types: it needs a thumb and a finger with pads (see `hand info`)"
+        "{}: the hand has no grasp types: it needs a thumb and a finger with pads (see `hand info`)",
+        hand.display()
     )]
-    NoGraspTypes,
+    NoGraspTypes {
+        /// The hand file.
+        hand: PathBuf,
+    },
     /// A requested grasp type the hand does not have.
     #[error("--grasp-types: `{wanted}` is not a grasp type of this hand (it has: {available})")]
     UnknownGraspType {
@@ -127,32 +146,36 @@ pub struct SearchResult {
 /// The best Q against candidates evaluated, the chains advancing together: after each chain's
 /// first `k` candidates (`k` = 1, 2, 4, ... and the longest chain's count), the candidates
 /// `Σ_i min(k, n_i)` and the best Q any chain had met (0 before any valid grasp).
-pub fn anytime(best_by_step: &[Vec<f64>]) -> Vec<(u64, f64)> {
-    let longest = best_by_step.iter().map(Vec::len).max().unwrap_or(0);
-    let mut ks: Vec<usize> = std::iter::successors(Some(1usize), |k| Some(k * 2))
+pub fn anytime(traces: &[Trace]) -> Vec<(u64, f64)> {
+    let longest = traces.iter().map(|t| t.candidates).max().unwrap_or(0);
+    let mut ks: Vec<u64> = std::iter::successors(Some(1u64), |k| k.checked_mul(2))
         .take_while(|&k| k < longest)
         .collect();
     ks.push(longest);
     ks.into_iter()
         .filter(|&k| k > 0)
         .map(|k| {
-            let candidates = best_by_step.iter().map(|t| t.len().min(k) as u64).sum();
-            let best = best_by_step
+            let candidates = traces.iter().map(|t| t.candidates.min(k)).sum();
+            let best = traces
                 .iter()
-                .filter_map(|t| t.get(k.min(t.len()).checked_sub(1)?))
-                .fold(0.0f64, |a, &b| a.max(b));
+                .filter_map(|t| t.best_after(k))
+                .fold(0.0f64, f64::max);
             (candidates, best)
         })
         .collect()
 }
 
-/// The types of `types` that `wanted` selects (each a name or a family), in the hand's order.
+/// The types of `types` (the grasp types of the hand file `hand`) that `wanted` selects
+/// (each a name or a family), in the hand's order.
 pub fn select_types(
     types: Vec<GraspType>,
     wanted: Option<&[String]>,
+    hand: &std::path::Path,
 ) -> Result<Vec<GraspType>, SearchError> {
     if types.is_empty() {
-        return Err(SearchError::NoGraspTypes);
+        return Err(SearchError::NoGraspTypes {
+            hand: hand.to_path_buf(),
+        });
     }
     let Some(wanted) = wanted else {
         return Ok(types);
@@ -175,20 +198,52 @@ pub fn select_types(
         .collect())
 }
 
+impl SearchSettings {
+    /// The budget, the chains and the grasps asked for are each at least 1 and at most their
+    /// limit ([`MAX_BUDGET`], [`MAX_CHAINS`], [`MAX_TOP`]); a time limit is at most
+    /// [`MAX_TIME_LIMIT`].
+    pub fn check(&self) -> Result<(), SearchError> {
+        let counts = [
+            ("the budget", self.budget, MAX_BUDGET),
+            (
+                "the number of chains",
+                self.chains as u64,
+                MAX_CHAINS as u64,
+            ),
+            ("the number of grasps", self.top as u64, MAX_TOP as u64),
+        ];
+        for (what, n, max) in counts {
+            if !(1..=max).contains(&n) {
+                return Err(SearchError::Settings(format!(
+                    "{what} must be between 1 and {max}, got {n}"
+                )));
+            }
+        }
+        if self.time_limit.is_some_and(|t| t > MAX_TIME_LIMIT) {
+            return Err(SearchError::Settings(format!(
+                "the time limit must be at most {} s",
+                MAX_TIME_LIMIT.as_secs()
+            )));
+        }
+        Ok(())
+    }
+}
+
 /// Searches for the best grasps of `world`'s hand on its object for `task` (see the module's
-/// documentation). Runs on the current rayon pool.
+/// documentation). Runs on the current rayon pool. The settings must pass
+/// [`SearchSettings::check`].
 pub fn search(
     world: Arc<World>,
     task: &Task,
     settings: &SearchSettings,
     progress: &dyn Progress,
 ) -> Result<SearchResult, SearchError> {
-    if settings.budget == 0 || settings.top == 0 || settings.chains == 0 {
-        return Err(SearchError::Settings(
-            "the budget, the number of grasps and of chains must be at least 1".into(),
-        ));
-    }
-    let types = select_types(grasp_types(&world.hand), settings.grasp_types.as_deref())?;
+    settings.check()?;
+    let types = select_types(
+        grasp_types(&world.hand),
+        settings.grasp_types.as_deref(),
+        &world.hand_path,
+    )?;
     let sampler = SurfaceSampler::new(world.object.mesh());
     if world.object.mesh().surface_area() <= 0.0 {
         return Err(SearchError::EmptyObject);
@@ -198,7 +253,7 @@ pub fn search(
         .map(|t| sampler::fingertip_spacing(&world.hand, &t.pads[1..]))
         .collect();
     let start = Instant::now();
-    let deadline = settings.time_limit.map(|d| start + d);
+    let deadline = settings.time_limit.and_then(|d| start.checked_add(d));
     let context = ChainContext {
         world: Arc::clone(&world),
         task,
@@ -212,7 +267,8 @@ pub fn search(
         deadline,
         patience: settings.patience,
     };
-    let chains = settings.chains.min(settings.budget as usize);
+    // At most MAX_CHAINS, so that the budget's share is at most MAX_BUDGET per chain.
+    let chains = settings.budget.min(settings.chains as u64) as usize;
     let outcomes: Vec<_> = (0..chains)
         .into_par_iter()
         .map(|i| {
@@ -227,7 +283,7 @@ pub fn search(
     for o in outcomes {
         counts.add(&o.counts);
         grasps.extend(o.grasps);
-        traces.push(o.best_by_step);
+        traces.push(o.trace);
     }
     let grasps = ranking::select(grasps, settings.top, &settings.diversity);
     Ok(SearchResult {
@@ -238,4 +294,31 @@ pub fn search(
         timed_out: deadline.is_some_and(|d| Instant::now() >= d),
         anytime: anytime(&traces),
     })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_anytime_curve_reads_the_traces() {
+        // Chain 0: 5 candidates, Q 0 0 0.2 0.2 0.5; chain 1: 2 candidates, Q 0.3 0.3; chain 2:
+        // none.
+        let trace = |qs: &[f64]| {
+            let mut t = Trace::default();
+            qs.iter().for_each(|&q| t.record(q));
+            t
+        };
+        let traces = [
+            trace(&[0.0, 0.0, 0.2, 0.2, 0.5]),
+            trace(&[0.3, 0.3]),
+            trace(&[]),
+        ];
+        assert_eq!(traces[0].at_powers_of_two, vec![0.0, 0.0, 0.2]);
+        assert_eq!(
+            anytime(&traces),
+            vec![(2, 0.3), (4, 0.3), (6, 0.3), (7, 0.5)]
+        );
+        assert!(anytime(&[Trace::default()]).is_empty());
+    }
 }

@@ -71,7 +71,7 @@ pub fn rank_order(a: &impl Ranked, b: &impl Ranked) -> std::cmp::Ordering {
 /// The best `top` grasps, no two the same (see the module's documentation).
 pub fn select<T: Ranked>(mut grasps: Vec<T>, top: usize, diversity: &Diversity) -> Vec<T> {
     grasps.sort_by(rank_order);
-    let mut kept: Vec<T> = Vec::with_capacity(top);
+    let mut kept: Vec<T> = Vec::with_capacity(top.min(grasps.len()));
     for g in grasps {
         if kept.len() == top {
             break;
