@@ -11,7 +11,7 @@ fn main() -> ExitCode {
     match cli::run(args) {
         Ok(()) => ExitCode::SUCCESS,
         Err(e) => {
-            eprintln!("error: {e:#}");
+            eprintln!("error: {}", cli::error_message(&e));
             if e.downcast_ref::<cli::synth::NoGrasp>().is_some() {
                 ExitCode::from(cli::synth::NO_GRASP_EXIT)
             } else {

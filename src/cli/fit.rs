@@ -1,6 +1,7 @@
 //! `tendongrasp fit --hand H --object O --targets TARGETS.json --out G.json`.
 
 use super::passive::PassiveArgs;
+use super::{flags, scale_warning, ScaleSetting};
 use anyhow::Context;
 use clap::Args;
 use serde_json::json;
@@ -13,6 +14,7 @@ use tendongrasp::grasp::{
 };
 use tendongrasp::hand::load_hand;
 use tendongrasp::ik::{fit, Fit, IkError, Obstacle};
+use tendongrasp::numbers::Quantity;
 
 #[derive(Debug, Args)]
 pub struct FitArgs {
@@ -116,9 +118,7 @@ fn check_contacts(
 }
 
 pub fn run(args: FitArgs) -> anyhow::Result<()> {
-    if !(args.tolerance.is_finite() && args.tolerance >= 0.0) {
-        anyhow::bail!("--tolerance must be a distance ≥ 0 (metres)");
-    }
+    flags::non_negative("--tolerance", args.tolerance, Quantity::Length)?;
     check_output(
         &args.out,
         &[
@@ -185,7 +185,16 @@ pub fn run(args: FitArgs) -> anyhow::Result<()> {
     };
     scene.set_pose(result.base_pose, &result.qpos);
     let contacts = detect_contacts(&scene, args.tolerance);
-    let mut warnings: Vec<String> = scene.all_warnings().cloned().collect();
+    let mut warnings: Vec<String> = scene
+        .all_warnings()
+        .map(|w| {
+            scale_warning(
+                w,
+                spec.object_scale,
+                ScaleSetting::Field("the targets file"),
+            )
+        })
+        .collect();
     warnings.extend(
         check_contacts(&scene, &spec, &contacts, args.allow_extra_contacts)
             .with_context(|| args.targets.display().to_string())?,

@@ -1,5 +1,6 @@
 //! `tendongrasp forces --grasp G.json [--plot forces.svg]`.
 
+use super::flags;
 use super::score::{GraspInput, LoadedGrasp};
 use anyhow::Context;
 use clap::Args;
@@ -10,6 +11,7 @@ use tendongrasp::grasp::{
     abstract_problem, explain_zero, extreme_forces, force_axes_task, score, FORCE_AXES,
 };
 use tendongrasp::metric::Quality;
+use tendongrasp::numbers::Quantity;
 use tendongrasp::report::{bar_chart_svg, BarSeries};
 
 #[derive(Debug, Args)]
@@ -35,9 +37,7 @@ fn forces(q: &Quality) -> Vec<Option<f64>> {
 }
 
 pub fn run(args: ForcesArgs) -> anyhow::Result<()> {
-    if !(args.normal_force.is_finite() && args.normal_force > 0.0) {
-        anyhow::bail!("--normal-force must be a positive force in newtons");
-    }
+    flags::positive("--normal-force", args.normal_force, Quantity::Force)?;
     if let Some(plot) = &args.plot {
         check_output(plot, &[("--grasp", &args.input.grasp)], args.force)?;
     }

@@ -2,6 +2,7 @@
 
 mod doing;
 mod fit;
+mod flags;
 mod forces;
 mod hand;
 mod object;
@@ -58,6 +59,50 @@ pub fn run(cli: Cli) -> anyhow::Result<()> {
     }
 }
 
+/// The message of a command's error: the error and its causes, joined by `: ` (as anyhow's
+/// `{:#}`), each cause once. An error whose own text already quotes its source (a wrapper
+/// `"the grasp's metric problem: {0}"` over the metric's error, rayon's thread-pool error over
+/// the OS error) would otherwise print the source twice.
+pub fn error_message(error: &anyhow::Error) -> String {
+    let mut message = error.to_string();
+    let mut previous = message.clone();
+    for cause in error.chain().skip(1) {
+        let text = cause.to_string();
+        if !previous.contains(&text) {
+            message += ": ";
+            message += &text;
+        }
+        previous = text;
+    }
+    message
+}
+
+/// The advice the mesh loader gives with its warning about a mesh over 2 m across
+/// (`tendongrasp::object::load_mesh`): the flag of `object info` and `object sample`, for a
+/// mesh read at scale 1.
+const LOADER_SCALE_ADVICE: &str = "pass --scale 0.001";
+
+/// Where a command takes the mesh's scale from, for the advice of a large-mesh warning.
+#[derive(Debug, Clone, Copy)]
+pub enum ScaleSetting<'a> {
+    /// A flag (`--scale`, `--object-scale`).
+    Flag(&'a str),
+    /// The `object_scale` field of a file ("the grasp file").
+    Field(&'a str),
+}
+
+/// A mesh loader's warning with its scale advice for the command: the setting the command
+/// reads the scale from, and the value it should have for a file in millimetres (the current
+/// `scale` / 1000). Other warnings are returned as they are.
+pub fn scale_warning(warning: &str, scale: f64, setting: ScaleSetting) -> String {
+    let value = scale / 1000.0;
+    let advice = match setting {
+        ScaleSetting::Flag(flag) => format!("pass {flag} {value}"),
+        ScaleSetting::Field(file) => format!("set `object_scale` to {value} in {file}"),
+    };
+    warning.replace(LOADER_SCALE_ADVICE, &advice)
+}
+
 /// Replaces Rust's panic output (a message and a backtrace hint) with a short report: a panic is
 /// a bug in this program, never the user's fault. The report names what was being done (the
 /// command line and the file being read, see [`doing`]) and asks for a report.
@@ -88,4 +133,37 @@ pub fn install_panic_message() {
             "error: internal error{location}{what}: {message}\nThis is a bug in tendongrasp, not in the input: please report it with the command line and the files it names."
         );
     }));
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// An error whose text quotes its source, as `thiserror`'s `"…: {0}"` with `#[from]`.
+    #[derive(Debug, thiserror::Error)]
+    #[error("outer: {0}")]
+    struct Quoting(#[from] std::io::Error);
+
+    #[test]
+    fn each_cause_is_printed_once() {
+        let quoting = anyhow::Error::from(Quoting(std::io::Error::other("inner")));
+        assert_eq!(error_message(&quoting), "outer: inner");
+        let wrapped = anyhow::Error::from(std::io::Error::other("inner")).context("while reading");
+        assert_eq!(error_message(&wrapped), "while reading: inner");
+    }
+
+    #[test]
+    fn the_scale_advice_names_the_setting() {
+        let w =
+            "m.obj: the mesh is 3.0 m across; if the file is in millimetres, pass --scale 0.001";
+        assert!(scale_warning(w, 1.0, ScaleSetting::Flag("--object-scale"))
+            .ends_with("pass --object-scale 0.001"));
+        assert!(scale_warning(w, 1000.0, ScaleSetting::Flag("--scale")).ends_with("pass --scale 1"));
+        assert!(scale_warning(w, 2.0, ScaleSetting::Field("the grasp file"))
+            .ends_with("set `object_scale` to 0.002 in the grasp file"));
+        assert_eq!(
+            scale_warning("other", 1.0, ScaleSetting::Flag("--scale")),
+            "other"
+        );
+    }
 }

@@ -1,10 +1,12 @@
 //! `tendongrasp object info|sample`.
 
 use super::doing::doing;
+use super::{flags, scale_warning, ScaleSetting};
 use clap::{Args, Subcommand};
 use serde_json::json;
 use std::io::Write;
 use std::path::{Path, PathBuf};
+use tendongrasp::numbers::Quantity;
 use tendongrasp::object::{
     load_mesh, repair, sample_even, sample_surface, MassProperties, RepairReport, TriangleMesh,
 };
@@ -66,10 +68,14 @@ pub fn run(command: ObjectCommand) -> anyhow::Result<()> {
 
 /// Loads and repairs, printing the loader's warnings on stderr.
 fn load(path: &Path, scale: f64) -> anyhow::Result<(TriangleMesh, RepairReport)> {
+    let scale = flags::positive("--scale", scale, Quantity::Factor)?;
     let _doing = doing(format!("loading the mesh {}", path.display()));
     let loaded = load_mesh(path, scale)?;
     for w in &loaded.warnings {
-        eprintln!("warning: {w}");
+        eprintln!(
+            "warning: {}",
+            scale_warning(w, scale, ScaleSetting::Flag("--scale"))
+        );
     }
     let (mesh, report) = repair(&loaded.mesh);
     if !report.watertight() {

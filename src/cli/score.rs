@@ -2,6 +2,7 @@
 
 use super::passive::PassiveArgs;
 use super::solve::{describe, table};
+use super::{flags, scale_warning, ScaleSetting};
 use anyhow::Context;
 use clap::Args;
 use serde_json::{json, Value};
@@ -10,6 +11,7 @@ use tendongrasp::grasp::{
     actuator_names, detect_contacts, explain_zero, explicit_contacts, resolve, score, scores_json,
     GraspFile, MetricSettings, Scene, SceneContact, Score, DEFAULT_CONTACT_TOLERANCE,
 };
+use tendongrasp::numbers::Quantity;
 use tendongrasp::task::Task;
 
 /// The posed grasp a command reads: the grasp file, optional replacements of its hand and
@@ -45,9 +47,7 @@ impl GraspInput {
     /// The grasp file, its scene, its contacts (explicit or detected) and its settings.
     pub fn load(&self) -> anyhow::Result<LoadedGrasp> {
         let path = &self.grasp;
-        if !(self.tolerance.is_finite() && self.tolerance >= 0.0) {
-            anyhow::bail!("--tolerance must be a distance ≥ 0 (metres)");
-        }
+        flags::non_negative("--tolerance", self.tolerance, Quantity::Length)?;
         let grasp = GraspFile::read(path)?;
         let scene = Scene::load(path, &grasp, self.hand.as_deref(), self.object.as_deref())?;
         let contacts = match &grasp.contacts {
@@ -55,6 +55,7 @@ impl GraspInput {
             None => detect_contacts(&scene, self.tolerance),
         };
         for w in scene.all_warnings() {
+            let w = scale_warning(w, grasp.object_scale, ScaleSetting::Field("the grasp file"));
             eprintln!("warning: {}: {w}", path.display());
         }
         let mut settings = grasp.metric.clone().unwrap_or_default();

@@ -2,6 +2,7 @@
 
 use super::passive::PassiveArgs;
 use super::solve::wrench;
+use super::{flags, scale_warning, ScaleSetting};
 use anyhow::Context;
 use clap::Args;
 use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
@@ -16,8 +17,10 @@ use tendongrasp::grasp::{
     relative_path, Evaluation, EvaluationSettings, MetricSettings, Rejection, Scene, World,
     DEFAULT_CONTACT_TOLERANCE,
 };
+use tendongrasp::numbers::{Quantity, MAX_LENGTH};
 use tendongrasp::search::{
-    search, Diversity, Progress, SearchResult, SearchSettings, DEFAULT_PATIENCE,
+    search, Diversity, Progress, SearchResult, SearchSettings, DEFAULT_PATIENCE, MAX_BUDGET,
+    MAX_CHAINS, MAX_TIME_LIMIT, MAX_TOP,
 };
 use tendongrasp::task::Task;
 
@@ -26,6 +29,22 @@ pub const NO_GRASP_EXIT: u8 = 3;
 
 /// The default budget: candidates evaluated.
 pub const DEFAULT_BUDGET: u64 = 3000;
+
+/// Most worker threads: far beyond the cores of a workstation (more threads than cores, or
+/// than chains, only wait), few enough that the operating system starts them.
+pub const MAX_THREADS: usize = 256;
+
+/// `--time-limit` in seconds as a duration: finite, > 0, at most [`MAX_TIME_LIMIT`].
+fn time_limit(seconds: f64) -> anyhow::Result<Duration> {
+    let max = MAX_TIME_LIMIT.as_secs_f64();
+    if !(seconds.is_finite() && seconds > 0.0 && seconds <= max) {
+        anyhow::bail!(
+            "--time-limit: must be a number of seconds > 0 and at most {max}, got {}",
+            flags::shown(seconds)
+        );
+    }
+    Ok(Duration::from_secs_f64(seconds))
+}
 
 #[derive(Debug, Args)]
 pub struct SynthArgs {
@@ -204,27 +223,27 @@ fn table(result: &SearchResult, world: &World) -> String {
 }
 
 pub fn run(args: SynthArgs) -> anyhow::Result<()> {
-    if !(args.object_scale.is_finite() && args.object_scale > 0.0) {
-        anyhow::bail!("--object-scale must be a positive number");
+    flags::positive("--object-scale", args.object_scale, Quantity::Factor)?;
+    flags::within(
+        "--max-penetration",
+        args.max_penetration,
+        0.0,
+        MAX_LENGTH * 1e3,
+        "a depth in millimetres",
+    )?;
+    flags::friction("--friction", args.friction)?;
+    flags::non_negative(
+        "--torsional-friction",
+        args.torsional_friction,
+        Quantity::Length,
+    )?;
+    flags::count("--top", args.top, MAX_TOP)?;
+    flags::count("--budget", args.budget, MAX_BUDGET)?;
+    flags::count("--chains", args.chains, MAX_CHAINS)?;
+    if let Some(threads) = args.threads {
+        flags::count("--threads", threads, MAX_THREADS)?;
     }
-    if !(args.max_penetration.is_finite() && args.max_penetration >= 0.0) {
-        anyhow::bail!("--max-penetration must be a depth ≥ 0 in millimetres");
-    }
-    if !(args.friction.is_finite() && args.friction >= 0.0) {
-        anyhow::bail!("--friction must be a number ≥ 0");
-    }
-    if !(args.torsional_friction.is_finite() && args.torsional_friction >= 0.0) {
-        anyhow::bail!("--torsional-friction must be a length ≥ 0 in metres");
-    }
-    if args.top == 0 || args.budget == 0 || args.chains == 0 {
-        anyhow::bail!("--top, --budget and --chains must each be at least 1");
-    }
-    if args.time_limit.is_some_and(|t| !(t.is_finite() && t > 0.0)) {
-        anyhow::bail!("--time-limit must be a positive number of seconds");
-    }
-    if args.threads == Some(0) {
-        anyhow::bail!("--threads must be at least 1");
-    }
+    let time_limit = args.time_limit.map(time_limit).transpose()?;
     let hand = args
         .hand
         .clone()
@@ -249,7 +268,10 @@ pub fn run(args: SynthArgs) -> anyhow::Result<()> {
         nalgebra::Isometry3::identity(),
     )?);
     for w in &world.warnings {
-        eprintln!("warning: {w}");
+        eprintln!(
+            "warning: {}",
+            scale_warning(w, args.object_scale, ScaleSetting::Flag("--object-scale"))
+        );
     }
     let mut metric = MetricSettings {
         friction: args.friction,
@@ -270,11 +292,13 @@ pub fn run(args: SynthArgs) -> anyhow::Result<()> {
         grasp_types: (!args.grasp_types.is_empty()).then(|| args.grasp_types.clone()),
         evaluation,
         diversity: Diversity::default(),
-        time_limit: args.time_limit.map(Duration::from_secs_f64),
+        time_limit,
         patience: DEFAULT_PATIENCE,
     };
     let threads = args.threads.unwrap_or_else(|| {
-        std::thread::available_parallelism().map_or(1, std::num::NonZeroUsize::get)
+        std::thread::available_parallelism()
+            .map_or(1, std::num::NonZeroUsize::get)
+            .min(MAX_THREADS)
     });
     let pool = rayon::ThreadPoolBuilder::new()
         .num_threads(threads)
