@@ -2,6 +2,7 @@
 
 use super::passive::PassiveArgs;
 use super::solve::{describe, table};
+use super::{flags, scale_warning, ScaleSetting};
 use anyhow::Context;
 use clap::Args;
 use serde_json::{json, Value};
@@ -11,6 +12,7 @@ use tendongrasp::grasp::{
     resolve, score, scores_json, GraspFile, MetricSettings, Scene, SceneContact, Score,
     DEFAULT_CONTACT_TOLERANCE,
 };
+use tendongrasp::numbers::Quantity;
 use tendongrasp::task::Task;
 
 /// The posed grasp a command reads: the grasp file, optional replacements of its hand and
@@ -46,9 +48,7 @@ impl GraspInput {
     /// The grasp file, its scene, its contacts (explicit or detected) and its settings.
     pub fn load(&self) -> anyhow::Result<LoadedGrasp> {
         let path = &self.grasp;
-        if !(self.tolerance.is_finite() && self.tolerance >= 0.0) {
-            anyhow::bail!("--tolerance must be a distance ≥ 0 (metres)");
-        }
+        flags::non_negative("--tolerance", self.tolerance, Quantity::Length)?;
         let grasp = GraspFile::read(path)?;
         let scene = Scene::load(path, &grasp, self.hand.as_deref(), self.object.as_deref())?;
         let contacts = match &grasp.contacts {
@@ -59,7 +59,11 @@ impl GraspInput {
             Some(_) => explicit_contact_warnings(&scene, &contacts, self.tolerance),
             None => Vec::new(),
         };
-        for w in scene.all_warnings().chain(&contact_warnings) {
+        for w in scene.all_warnings() {
+            let w = scale_warning(w, grasp.object_scale, ScaleSetting::Field("the grasp file"));
+            eprintln!("warning: {}: {w}", path.display());
+        }
+        for w in &contact_warnings {
             eprintln!("warning: {}: {w}", path.display());
         }
         let mut settings = grasp.metric.clone().unwrap_or_default();

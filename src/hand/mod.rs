@@ -93,7 +93,11 @@ pub(crate) fn finish_model(model: &mut HandModel, path: &Path) -> Result<(), Han
     let collision_geoms = model.geoms.iter().filter(|g| g.collision).count();
     for (what, count, limit) in [
         ("joints", model.joints.len(), crate::metric::MAX_JOINTS),
-        ("actuators", model.actuators.len(), crate::metric::MAX_ACTUATORS),
+        (
+            "actuators",
+            model.actuators.len(),
+            crate::metric::MAX_ACTUATORS,
+        ),
         ("collision geoms", collision_geoms, MAX_COLLISION_GEOMS),
     ] {
         if count > limit {
