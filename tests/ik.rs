@@ -180,6 +180,15 @@ fn unreachable_targets_are_reported_with_the_best_pose() {
         }
         other => panic!("expected unreachable, got {other:?}"),
     }
+    // A deadline already past stops the same fit at once, judged where it stopped.
+    let past = FitOptions {
+        deadline: Some(std::time::Instant::now()),
+        ..FitOptions::default()
+    };
+    match fit(&model, &targets, Isometry3::identity(), &q, None, &past) {
+        Err(IkError::Unreachable { fit, .. }) => assert!(fit.iterations <= 1, "{}", fit.iterations),
+        other => panic!("expected unreachable, got {other:?}"),
+    }
     assert!(matches!(
         fit(
             &model,

@@ -246,6 +246,11 @@ impl Workspace {
         }
     }
 
+    /// Stops every later fit at `deadline` (a search's time limit), wherever it is.
+    pub fn set_deadline(&mut self, deadline: Option<std::time::Instant>) {
+        self.fit.deadline = deadline;
+    }
+
     /// Evaluates a candidate (see the module's documentation); `settings` must be those the
     /// workspace was made with.
     pub fn evaluate(&mut self, candidate: &Candidate, settings: &EvaluationSettings) -> Evaluation {

@@ -53,6 +53,9 @@ pub struct FitOptions {
     pub normal_tolerance: f64,
     /// Largest accepted penetration of the object (m).
     pub penetration_tolerance: f64,
+    /// When to stop iterating whatever the residuals (a search's time limit); a fit cut short
+    /// is judged on where it stopped.
+    pub deadline: Option<std::time::Instant>,
 }
 
 impl Default for FitOptions {
@@ -66,6 +69,7 @@ impl Default for FitOptions {
             position_tolerance: 1e-4,
             normal_tolerance: 2f64.to_radians(),
             penetration_tolerance: 1e-4,
+            deadline: None,
         }
     }
 }
@@ -164,14 +168,15 @@ pub fn fit(
     let x0 = problem.start();
     // Stop once every residual is far inside its tolerance (residuals are in millimetres).
     let target_cost = 0.5 * (1e-3 * options.position_tolerance * residual::POSITION_WEIGHT).powi(2);
-    let result = Executor::new(problem, LevenbergMarquardt::default())
-        .configure(|s| {
-            s.param(x0)
-                .max_iters(options.max_iterations)
-                .target_cost(target_cost)
-        })
-        .run()
-        .map_err(|e| IkError::Solver(e.to_string()))?;
+    let mut executor = Executor::new(problem, LevenbergMarquardt::default()).configure(|s| {
+        s.param(x0)
+            .max_iters(options.max_iterations)
+            .target_cost(target_cost)
+    });
+    if let Some(deadline) = options.deadline {
+        executor = executor.timeout(deadline.saturating_duration_since(std::time::Instant::now()));
+    }
+    let result = executor.run().map_err(|e| IkError::Solver(e.to_string()))?;
     let iterations = result.state().get_iter();
     let x = result
         .state()

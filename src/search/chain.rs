@@ -202,6 +202,7 @@ pub fn run_chain(
     let model = &world.hand;
     let palm = palm_body(model);
     let mut workspace = Workspace::new(Arc::clone(world), context.task, context.evaluation);
+    workspace.set_deadline(context.deadline);
     let mut counts = Counts::default();
     let mut kept: Vec<FoundGrasp> = Vec::new();
     let mut current: Option<(Proposal, Evaluation)> = None;
