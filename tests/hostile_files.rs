@@ -547,3 +547,65 @@ fn grasp_files_name_the_field_that_is_wrong() {
     // The bundled grasp itself draws no warning.
     assert!(score(&grasp).stderr.is_empty());
 }
+
+#[test]
+fn transmissions_beyond_the_solvers_force_scale_are_refused() {
+    // The two-link finger with its torques (or lever arms) scaled until forces of 2e9 N: the
+    // simplex once called directions unbounded there and clarabel failed.
+    let dir = folder("force-scale");
+    let root = Path::new(env!("CARGO_MANIFEST_DIR"));
+    let original: serde_json::Value = serde_json::from_str(
+        &std::fs::read_to_string(root.join("problems/two_link_finger.json")).unwrap(),
+    )
+    .unwrap();
+    let scaled = |field: &str, factor: f64| {
+        let mut p = original.clone();
+        let m = if field == "jacobian" {
+            &mut p["jacobian"]
+        } else {
+            &mut p["actuation"]["matrix"]
+        };
+        for row in m.as_array_mut().unwrap() {
+            for x in row.as_array_mut().unwrap() {
+                *x = (x.as_f64().unwrap() * factor).into();
+            }
+        }
+        p.to_string()
+    };
+    for (name, text) in [
+        ("torques.json", scaled("matrix", 1e8)),
+        ("levers.json", scaled("jacobian", 1e-8)),
+    ] {
+        let path = write(&dir, name, text);
+        for backend in ["simplex", "clarabel"] {
+            let out = tendongrasp(&["solve", path.to_str().unwrap(), "--backend", backend]);
+            fails_with(&out, &[name, "actuation.matrix", "N·m and m"]);
+        }
+    }
+    // At forces of 2e6 N both back ends agree.
+    let path = write(&dir, "1e5.json", scaled("matrix", 1e5));
+    let q = |backend: &str| {
+        let out = tendongrasp(&[
+            "solve",
+            path.to_str().unwrap(),
+            "--backend",
+            backend,
+            "--json",
+        ]);
+        assert_eq!(out.status.code(), Some(0));
+        let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+        v["directions"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .map(|d| d["alpha"].as_f64().unwrap_or(f64::NAN))
+            .collect::<Vec<_>>()
+    };
+    let (s, c) = (q("simplex"), q("clarabel"));
+    // Within 1e-6 of the problem's force scale (the largest α).
+    let scale = s.iter().fold(0.0f64, |m, a| m.max(a.abs()));
+    assert!(scale > 1e6, "{s:?}");
+    for (a, b) in s.iter().zip(&c) {
+        assert!((a - b).abs() <= 1e-6 * scale, "{s:?} {c:?}");
+    }
+}

@@ -74,6 +74,32 @@ pub const MAX_CONTACTS: usize = 256;
 /// lever (its origin is the object's centre of mass).
 pub const MAX_LEVER_ARM: f64 = 1e3;
 
+/// Largest force the actuators can make at the contacts' lever arms ([`implied_force`], N):
+/// beyond it the activations' share of a joint row falls below the solvers' pivot and
+/// feasibility tolerances (with a two-link finger's lever arms, the simplex takes torques of
+/// 1e8 N·m for unbounded and clarabel fails from 1e7 N·m), so their answers cannot be trusted;
+/// no hand comes near (tendons pull with hundreds of newtons).
+pub const MAX_IMPLIED_FORCE: f64 = 1e7;
+
+/// The force scale of a transmission: the largest torque an actuator can apply within its
+/// finite bounds, `max_ij |M_ij| · max(|lower_j|, |upper_j|)`, over the largest lever arm
+/// `max |J|` (0 without either: free reaction columns and zero Jacobians make no force scale).
+fn implied_force(t: &Transmission) -> f64 {
+    let a = &t.actuation;
+    let torque = (0..a.matrix.ncols())
+        .filter_map(|j| {
+            let reach = a.lower[j].abs().max(a.upper[j].abs());
+            reach.is_finite().then(|| a.matrix.column(j).amax() * reach)
+        })
+        .fold(0.0f64, f64::max);
+    let lever = t.jacobian.amax();
+    if lever > 0.0 {
+        torque / lever
+    } else {
+        0.0
+    }
+}
+
 /// Most joints (Jacobian columns) of one problem.
 pub const MAX_JOINTS: usize = 1024;
 
@@ -321,6 +347,15 @@ impl Problem {
                 format!(
                     "{} exceeds actuation.upper[{i}] = {}",
                     a.lower[i], a.upper[i]
+                ),
+            ));
+        }
+        let force = implied_force(t);
+        if force > MAX_IMPLIED_FORCE {
+            return Err(MetricError::invalid(
+                "actuation.matrix",
+                format!(
+                    "the actuators' torques at the Jacobian's lever arms make forces of up to {force:.1e} N, more than {MAX_IMPLIED_FORCE:.0e} N: are the units right (N·m and m)?"
                 ),
             ));
         }
