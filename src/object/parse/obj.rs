@@ -31,11 +31,20 @@ pub fn obj(bytes: &[u8]) -> Result<TriangleMesh, Failure> {
                     let resolved = index.map(|i| if i < 0 { defined + i } else { i - 1 });
                     match resolved {
                         Some(i) if (0..defined).contains(&i) => polygon.push(i as u32),
-                        _ => {
+                        Some(_) => {
                             return Err((
                                 line(n),
                                 format!(
                                     "face corner {} is not one of the {defined} vertices defined so far",
+                                    k + 1
+                                ),
+                            ))
+                        }
+                        None => {
+                            return Err((
+                                line(n),
+                                format!(
+                                    "face corner {} is not a vertex index (a whole number, `i`, `i/t`, `i//n` or `i/t/n`)",
                                     k + 1
                                 ),
                             ))
