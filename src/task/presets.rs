@@ -2,6 +2,7 @@
 
 use super::{Frame, Task, TaskError};
 use crate::metric::default_tangent;
+use crate::numbers::{self, Quantity};
 use nalgebra::{Vector3, Vector6};
 use serde::Deserialize;
 
@@ -143,17 +144,20 @@ impl Preset {
             field: field.to_string(),
             reason: reason.to_string(),
         };
-        let positive = |field: &str, v: f64| {
-            if v.is_finite() && v > 0.0 {
-                Ok(v)
-            } else {
-                Err(invalid(field, "must be a finite number > 0"))
-            }
+        // Forces, torques and masses within the force bound, so that `m g` and the wrenches
+        // stay numbers.
+        let positive = |field: &str, v: f64| match numbers::check(v, Quantity::Force) {
+            Ok(v) if v > 0.0 => Ok(v),
+            Ok(_) => Err(invalid(field, "must be a number > 0")),
+            Err(reason) => Err(invalid(field, &reason)),
         };
+        // Directions are scaled by their largest entry first: the norm of [1e308, 1e308, 0]
+        // overflows.
         let direction = |field: &str, v: [f64; 3]| {
             let v = Vector3::from(v);
-            if v.iter().all(|x| x.is_finite()) && v.norm() > 0.0 {
-                Ok(v.normalize())
+            let largest = v.amax();
+            if v.iter().all(|x| x.is_finite()) && largest > 0.0 {
+                Ok((v / largest).normalize())
             } else {
                 Err(invalid(field, "must be a finite, non-zero 3-vector"))
             }
