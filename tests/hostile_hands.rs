@@ -375,3 +375,36 @@ fn questionable_hand_files_are_errors_or_warnings() {
     let out = tendongrasp(&["hand", "info", path.to_str().unwrap()]);
     assert!(String::from_utf8_lossy(&out.stdout).contains("warning: "));
 }
+
+#[test]
+fn hands_beyond_the_joint_and_geom_limits_are_refused_at_load() {
+    let dir = folder("counts");
+    // 600 collision spheres on one body: their self-collision pairs once took gigabytes.
+    let spheres: String = (0..600)
+        .map(|k| {
+            format!(
+                "<geom type=\"sphere\" size=\"0.001\" pos=\"{} 0 0\"/>",
+                k as f64 * 0.003
+            )
+        })
+        .collect();
+    let geoms = write(
+        &dir,
+        "geoms.xml",
+        &format!("<mujoco><worldbody><body name=\"b\"><joint name=\"j\" type=\"hinge\"/>{spheres}</body></worldbody></mujoco>"),
+    );
+    load_fails(&geoms, &["600 collision geoms", "512"]);
+    // A chain of 1100 hinges, beyond the metric's 1024 joints.
+    let mut chain = String::new();
+    for k in 0..1100 {
+        chain +=
+            &format!("<body name=\"b{k}\" pos=\"0 0 0.01\"><joint name=\"j{k}\" type=\"hinge\"/>");
+    }
+    chain += &"</body>".repeat(1100);
+    let joints = write(
+        &dir,
+        "joints.xml",
+        &format!("<mujoco><worldbody>{chain}</worldbody></mujoco>"),
+    );
+    load_fails(&joints, &["1100 joints", "1024"]);
+}
