@@ -151,14 +151,15 @@ fn numbers_beyond_their_bounds_are_errors_naming_the_flag() {
 
 #[test]
 fn an_error_prints_each_cause_once() {
-    let grasp = grasp_copy("friction_1e12.json", |t| {
-        t.replace("\"friction\": 0.8", "\"friction\": 1e12")
+    // The metric problem's error quotes the field that its wrapper's source quotes again.
+    let grasp = grasp_copy("torsion_1e9.json", |t| {
+        t.replace("\"torsional_friction\": 0.005", "\"torsional_friction\": 1e9")
     });
     let output = run(&["score", "--grasp", grasp.to_str().unwrap()]);
     let message = stderr(&output);
     assert_eq!(output.status.code(), Some(1), "{message}");
     assert_eq!(
-        message.matches("contacts[0].friction").count(),
+        message.matches("contacts[0].torsional_friction").count(),
         1,
         "{message}"
     );

@@ -534,6 +534,8 @@ fn grasp_files_name_the_field_that_is_wrong() {
         let g = variant(name, &|g| g["scores"] = scores.clone());
         fails_with(&score(&g), &[name, "scores"]);
     }
+    let g = variant("friction.json", &|g| g["metric"]["friction"] = 1e12.into());
+    fails_with(&score(&g), &["friction.json", "metric.friction", "1e3"]);
     // A contact 10 m away: scored, with warnings naming the contact.
     let g = variant("far.json", &|g| g["contacts"][0]["point"][0] = 10.0.into());
     let out = score(&g);

@@ -262,8 +262,12 @@ impl GraspFile {
             check_scores(scores)?;
         }
         if let Some(m) = &self.metric {
-            if !(m.friction.is_finite() && m.friction >= 0.0) {
-                return Err(GraspError::invalid("metric.friction", "must be ≥ 0"));
+            let (low, high) = (crate::metric::MIN_FRICTION, crate::metric::MAX_FRICTION);
+            if !(m.friction == 0.0 || (low..=high).contains(&m.friction)) {
+                return Err(GraspError::invalid(
+                    "metric.friction",
+                    format!("must be 0 or between {low:.0e} and {high:.0e}, got {}", m.friction),
+                ));
             }
             if !(m.torsional_friction.is_finite() && m.torsional_friction >= 0.0) {
                 return Err(GraspError::invalid(
