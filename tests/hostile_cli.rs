@@ -153,7 +153,10 @@ fn numbers_beyond_their_bounds_are_errors_naming_the_flag() {
 fn an_error_prints_each_cause_once() {
     // The metric problem's error quotes the field that its wrapper's source quotes again.
     let grasp = grasp_copy("torsion_1e9.json", |t| {
-        t.replace("\"torsional_friction\": 0.005", "\"torsional_friction\": 1e9")
+        t.replace(
+            "\"torsional_friction\": 0.005",
+            "\"torsional_friction\": 1e9",
+        )
     });
     let output = run(&["score", "--grasp", grasp.to_str().unwrap()]);
     let message = stderr(&output);

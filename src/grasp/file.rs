@@ -133,6 +133,30 @@ fn default_sides() -> usize {
     8
 }
 
+impl MetricSettings {
+    /// Checks the settings (errors name `metric.FIELD`): μ = 0 or within the metric's bounds,
+    /// γ ≥ 0.
+    pub fn check(&self) -> Result<(), GraspError> {
+        let (low, high) = (crate::metric::MIN_FRICTION, crate::metric::MAX_FRICTION);
+        if !(self.friction == 0.0 || (low..=high).contains(&self.friction)) {
+            return Err(GraspError::invalid(
+                "metric.friction",
+                format!(
+                    "must be 0 or between {low:.0e} and {high:.0e}, got {}",
+                    self.friction
+                ),
+            ));
+        }
+        if !(self.torsional_friction.is_finite() && self.torsional_friction >= 0.0) {
+            return Err(GraspError::invalid(
+                "metric.torsional_friction",
+                "must be ≥ 0 (metres)",
+            ));
+        }
+        Ok(())
+    }
+}
+
 /// The metric's settings.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
@@ -262,19 +286,7 @@ impl GraspFile {
             check_scores(scores)?;
         }
         if let Some(m) = &self.metric {
-            let (low, high) = (crate::metric::MIN_FRICTION, crate::metric::MAX_FRICTION);
-            if !(m.friction == 0.0 || (low..=high).contains(&m.friction)) {
-                return Err(GraspError::invalid(
-                    "metric.friction",
-                    format!("must be 0 or between {low:.0e} and {high:.0e}, got {}", m.friction),
-                ));
-            }
-            if !(m.torsional_friction.is_finite() && m.torsional_friction >= 0.0) {
-                return Err(GraspError::invalid(
-                    "metric.torsional_friction",
-                    "must be ≥ 0 (metres)",
-                ));
-            }
+            m.check()?;
         }
         Ok(())
     }

@@ -105,6 +105,9 @@ impl TargetsFile {
                 GraspError::invalid("targets", "give at least one pad target").in_file(path),
             );
         }
+        if let Some(m) = &file.metric {
+            m.check().map_err(|e| e.in_file(path))?;
+        }
         Ok(file)
     }
 
