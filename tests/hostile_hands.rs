@@ -375,3 +375,77 @@ fn questionable_hand_files_are_errors_or_warnings() {
     let out = tendongrasp(&["hand", "info", path.to_str().unwrap()]);
     assert!(String::from_utf8_lossy(&out.stdout).contains("warning: "));
 }
+
+#[test]
+fn what_mujocos_schema_refuses_is_an_error_and_what_it_accepts_loads() {
+    let dir = folder("schema");
+    // A misspelt attribute: MuJoCo refuses it; read past, the joint would have no range.
+    let misspelt = mjcf("-60 60", "-1 1").replace("range=\"-60 60\"", "rnage=\"-20 20\"");
+    load_fails(
+        &write(&dir, "misspelt.xml", &misspelt),
+        &[
+            ":3:",
+            "<joint>",
+            "unknown attribute `rnage`",
+            "did you mean `range`?",
+        ],
+    );
+    // An unknown element inside a body; and one with no valid name near it.
+    let unknown = mjcf("-60 60", "-1 1").replace("<joint name", "<bodyy/>\n    <joint name");
+    load_fails(
+        &write(&dir, "unknown.xml", &unknown),
+        &[
+            ":3:",
+            "<bodyy>",
+            "unknown element",
+            "did you mean `body`?",
+            "inside <body>",
+        ],
+    );
+    let far = mjcf("-60 60", "-1 1").replace("<actuator>", "<muscles/><actuator>");
+    let e = load_hand(&write(&dir, "far.xml", &far))
+        .map(|_| ())
+        .unwrap_err();
+    assert!(e.to_string().contains("<muscles>: unknown element"), "{e}");
+    assert!(!e.to_string().contains("did you mean"), "{e}");
+    // In an included file, the error names that file; a default's element takes the
+    // attributes a default may set (a joint's `name` is not one of them).
+    write(
+        &dir,
+        "defaults.xml",
+        "<mujoco><default><joint name=\"j\" damping=\"1\"/></default></mujoco>",
+    );
+    let includes =
+        mjcf("-60 60", "-1 1").replace("<mujoco>", "<mujoco><include file=\"defaults.xml\"/>");
+    load_fails_naming(
+        &write(&dir, "includes.xml", &includes),
+        "defaults.xml",
+        &[":1:", "<joint>", "unknown attribute `name`"],
+    );
+    // Elements MuJoCo accepts and this loader does not use load, and change nothing.
+    let unused = mjcf("-60 60", "-1 1").replace(
+        "</mujoco>",
+        "<sensor><jointpos joint=\"j\"/><touch site=\"finger_pad\"/></sensor>\
+         <visual><global offwidth=\"640\"/></visual>\
+         <option timestep=\"0.001\"><flag gravity=\"disable\"/></option>\
+         <keyframe><key qpos=\"0.1\"/></keyframe>\
+         <equality><joint joint1=\"j\"/></equality></mujoco>",
+    );
+    let plain = load_hand(&write(&dir, "plain.xml", &mjcf("-60 60", "-1 1"))).unwrap();
+    let model = load_hand(&write(&dir, "unused.xml", &unused)).unwrap();
+    assert_eq!(model.joints.len(), plain.joints.len());
+    assert_eq!(model.joints[0].range, plain.joints[0].range);
+    assert_eq!(model.actuators.len(), plain.actuators.len());
+    // MuJoCo allows one <inertial> in a body.
+    let twice = mjcf("-60 60", "-1 1").replace(
+        "<joint name",
+        "<inertial mass=\"1\" pos=\"0 0 0\"/><inertial mass=\"1\" pos=\"0 0 0\"/><joint name",
+    );
+    load_fails(
+        &write(&dir, "twice.xml", &twice),
+        &["<body>", "2 <inertial> elements"],
+    );
+    // And the command line says so, without a panic.
+    let out = tendongrasp(&["hand", "info", dir.join("misspelt.xml").to_str().unwrap()]);
+    fails_with(&out, &["misspelt.xml:3", "rnage", "range"]);
+}

@@ -15,7 +15,10 @@
 //! repeated default classes, two orientations on one element, a joint range or force range
 //! whose lower end exceeds its upper end, a geom size that is not positive, a number that is not
 //! finite or is beyond [`crate::numbers`]' bounds, and a model without bodies. The format is
-//! told by the root element, as MuJoCo does (see [`super::load_hand`]).
+//! told by the root element, as MuJoCo does (see [`super::load_hand`]). Before anything is
+//! read, the whole expanded tree is checked against MuJoCo's schema ([`schema`]): an element
+//! or attribute MuJoCo does not know is an error, while the ones it knows but this loader does
+//! not use (`<visual>`, `<option>`, `<sensor>`, `<keyframe>`, ...) are accepted and read past.
 
 mod actuators;
 mod attributes;
@@ -23,6 +26,7 @@ mod bodies;
 mod defaults;
 mod frames;
 mod names;
+mod schema;
 mod tendons;
 
 use super::model::{Geom, HandModel};
@@ -76,12 +80,15 @@ struct Builder<'t> {
 
 /// Reads an MJCF file's text (`path` names it and locates its includes and meshes).
 ///
-/// Errors name the file, line and element: XML syntax, missing includes, unknown classes,
+/// Errors name the file, line and element: XML syntax, missing includes, elements and
+/// attributes MuJoCo's schema does not have (see [`schema`]), unknown classes,
 /// malformed or out-of-bound numbers, zero axes or quaternions, inverted ranges, sizes that
 /// are not positive, repeated names, unsupported joint types or elements that move frames
 /// (`<frame>`, `<replicate>`, `<attach>`), a model larger than the limits of [`super::xml`].
 pub(super) fn from_text(path: &Path, text: &str) -> Result<HandModel, HandError> {
-    build(path, &xml::expand(path, text)?)
+    let tree = xml::expand(path, text)?;
+    schema::check(&tree)?;
+    build(path, &tree)
 }
 
 fn build(path: &Path, tree: &Tree) -> Result<HandModel, HandError> {
