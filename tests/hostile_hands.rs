@@ -409,23 +409,39 @@ fn hands_beyond_the_joint_and_geom_limits_are_refused_at_load() {
     load_fails(&joints, &["1100 joints", "1024"]);
 }
 
+/// Loading `path` succeeds with a warning containing every one of `words`.
+fn warns(path: &Path, words: &[&str]) -> tendongrasp::hand::HandModel {
+    let model = load_hand(path).unwrap();
+    assert!(
+        model
+            .warnings
+            .iter()
+            .any(|w| words.iter().all(|word| w.contains(word))),
+        "expected a warning with {words:?} in {:?}",
+        model.warnings
+    );
+    model
+}
+
 #[test]
-fn what_mujocos_schema_refuses_is_an_error_and_what_it_accepts_loads() {
+fn what_mujocos_schema_does_not_know_is_named_and_what_it_accepts_loads() {
     let dir = folder("schema");
-    // A misspelt attribute: MuJoCo refuses it; read past, the joint would have no range.
+    // A misspelt attribute: MuJoCo refuses it; read past, the joint has no range, and the
+    // warning says so.
     let misspelt = mjcf("-60 60", "-1 1").replace("range=\"-60 60\"", "rnage=\"-20 20\"");
-    load_fails(
+    let model = warns(
         &write(&dir, "misspelt.xml", &misspelt),
         &[
-            ":3:",
+            "misspelt.xml:3:",
             "<joint>",
             "unknown attribute `rnage`",
             "did you mean `range`?",
         ],
     );
+    assert_eq!(model.joints[0].range, None);
     // An unknown element inside a body; and one with no valid name near it.
     let unknown = mjcf("-60 60", "-1 1").replace("<joint name", "<bodyy/>\n    <joint name");
-    load_fails(
+    warns(
         &write(&dir, "unknown.xml", &unknown),
         &[
             ":3:",
@@ -436,12 +452,12 @@ fn what_mujocos_schema_refuses_is_an_error_and_what_it_accepts_loads() {
         ],
     );
     let far = mjcf("-60 60", "-1 1").replace("<actuator>", "<muscles/><actuator>");
-    let e = load_hand(&write(&dir, "far.xml", &far))
-        .map(|_| ())
-        .unwrap_err();
-    assert!(e.to_string().contains("<muscles>: unknown element"), "{e}");
-    assert!(!e.to_string().contains("did you mean"), "{e}");
-    // In an included file, the error names that file; a default's element takes the
+    let model = warns(
+        &write(&dir, "far.xml", &far),
+        &["<muscles>: unknown element"],
+    );
+    assert!(!model.warnings.iter().any(|w| w.contains("did you mean")));
+    // In an included file, the warning names that file; a default's element takes the
     // attributes a default may set (a joint's `name` is not one of them).
     write(
         &dir,
@@ -450,10 +466,9 @@ fn what_mujocos_schema_refuses_is_an_error_and_what_it_accepts_loads() {
     );
     let includes =
         mjcf("-60 60", "-1 1").replace("<mujoco>", "<mujoco><include file=\"defaults.xml\"/>");
-    load_fails_naming(
+    warns(
         &write(&dir, "includes.xml", &includes),
-        "defaults.xml",
-        &[":1:", "<joint>", "unknown attribute `name`"],
+        &["defaults.xml:1:", "<joint>", "unknown attribute `name`"],
     );
     // Elements MuJoCo accepts and this loader does not use load, and change nothing.
     let unused = mjcf("-60 60", "-1 1").replace(
@@ -478,7 +493,13 @@ fn what_mujocos_schema_refuses_is_an_error_and_what_it_accepts_loads() {
         &write(&dir, "twice.xml", &twice),
         &["<body>", "2 <inertial> elements"],
     );
-    // And the command line says so, without a panic.
+    // And the command line says so.
     let out = tendongrasp(&["hand", "info", dir.join("misspelt.xml").to_str().unwrap()]);
-    fails_with(&out, &["misspelt.xml:3", "rnage", "range"]);
+    assert_eq!(out.status.code(), Some(0));
+    let shown =
+        String::from_utf8_lossy(&out.stdout).to_string() + &String::from_utf8_lossy(&out.stderr);
+    assert!(
+        shown.contains("warning: ") && shown.contains("rnage"),
+        "{shown}"
+    );
 }

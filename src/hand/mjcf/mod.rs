@@ -17,8 +17,9 @@
 //! finite or is beyond [`crate::numbers`]' bounds, and a model without bodies. The format is
 //! told by the root element, as MuJoCo does (see [`super::load_hand`]). Before anything is
 //! read, the whole expanded tree is checked against MuJoCo's schema ([`schema`]): an element
-//! or attribute MuJoCo does not know is an error, while the ones it knows but this loader does
-//! not use (`<visual>`, `<option>`, `<sensor>`, `<keyframe>`, ...) are accepted and read past.
+//! or attribute MuJoCo does not know is a warning naming it (MuJoCo refuses it; newer MuJoCo
+//! versions know more), while the ones it knows but this loader does not use (`<visual>`,
+//! `<option>`, `<sensor>`, `<keyframe>`, ...) are accepted and read past.
 
 mod actuators;
 mod attributes;
@@ -80,15 +81,18 @@ struct Builder<'t> {
 
 /// Reads an MJCF file's text (`path` names it and locates its includes and meshes).
 ///
-/// Errors name the file, line and element: XML syntax, missing includes, elements and
-/// attributes MuJoCo's schema does not have (see [`schema`]), unknown classes,
+/// Errors name the file, line and element: XML syntax, missing includes, elements MuJoCo's
+/// schema allows once repeated (attributes and elements it does not have are warnings, see
+/// [`schema`]), unknown classes,
 /// malformed or out-of-bound numbers, zero axes or quaternions, inverted ranges, sizes that
 /// are not positive, repeated names, unsupported joint types or elements that move frames
 /// (`<frame>`, `<replicate>`, `<attach>`), a model larger than the limits of [`super::xml`].
 pub(super) fn from_text(path: &Path, text: &str) -> Result<HandModel, HandError> {
     let tree = xml::expand(path, text)?;
-    schema::check(&tree)?;
-    build(path, &tree)
+    let unknown = schema::check(&tree)?;
+    let mut model = build(path, &tree)?;
+    model.warnings.splice(0..0, unknown);
+    Ok(model)
 }
 
 fn build(path: &Path, tree: &Tree) -> Result<HandModel, HandError> {

@@ -504,10 +504,16 @@ impl Schema {
 
 /// Checks every element of `tree` against MuJoCo's schema: the root is `<mujoco>`; each
 /// element is one its parent may hold, with attributes it may have; an element MuJoCo allows
-/// once under a parent is there once. The first violation, in document order, is an error
+/// once under a parent is there once.
+///
+/// A wrong root, or an element repeated that MuJoCo allows once (which of them would count?),
+/// is an error. An unknown attribute or element is a warning (returned, in document order),
 /// naming the file, line and element, and the closest valid name when one is within an edit
-/// distance of 2.
-pub fn check(tree: &Tree) -> Result<(), HandError> {
+/// distance of 2: MuJoCo 3.3.3 refuses it, and the loader reads past it (so that files for
+/// newer MuJoCo versions, whose schemas have more, still load), but a misspelt `range` leaves
+/// a joint without limits, which the warning says.
+pub fn check(tree: &Tree) -> Result<Vec<String>, HandError> {
+    let mut warnings = Vec::new();
     let schema = schema();
     let root = tree.root();
     if !schema.matches(0, &root.tag, 0) {
@@ -522,13 +528,16 @@ pub fn check(tree: &Tree) -> Result<(), HandError> {
         let entry = &schema.entries[e];
         for (name, _) in &node.attributes {
             if !entry.attributes.contains(&name.as_str()) {
-                return Err(node.error(format!(
-                    "unknown attribute `{}`{} (MuJoCo {MUJOCO_VERSION} refuses attributes its \
-                     schema does not list for <{}>)",
-                    quote(name),
-                    suggestion(name, &entry.attributes),
-                    node.tag
-                )));
+                warnings.push(
+                    node.error(format!(
+                        "unknown attribute `{}`{} (MuJoCo {MUJOCO_VERSION} refuses attributes its \
+                     schema does not list for <{}>; it is read past)",
+                        quote(name),
+                        suggestion(name, &entry.attributes),
+                        node.tag
+                    ))
+                    .to_string(),
+                );
             }
         }
         let mut held = vec![0usize; entry.children.len()];
@@ -545,12 +554,16 @@ pub fn check(tree: &Tree) -> Result<(), HandError> {
                 stack.push((child, entry.children[k], level + 1));
             } else if !(entry.count == Count::Recursive && schema.matches(e, &child.tag, level + 1))
             {
-                return Err(child.error(format!(
-                    "unknown element{} (MuJoCo {MUJOCO_VERSION}'s schema has no <{}> inside <{}>)",
-                    suggestion(&child.tag, &schema.child_names(e, level)),
-                    quote(&child.tag),
-                    node.tag
-                )));
+                warnings.push(
+                    child
+                        .error(format!(
+                            "unknown element{} (MuJoCo {MUJOCO_VERSION}'s schema has no <{}> inside <{}>; it is read past)",
+                            suggestion(&child.tag, &schema.child_names(e, level)),
+                            quote(&child.tag),
+                            node.tag
+                        ))
+                        .to_string(),
+                );
             }
         }
         stack[start..].reverse();
@@ -564,7 +577,7 @@ pub fn check(tree: &Tree) -> Result<(), HandError> {
             }
         }
     }
-    Ok(())
+    Ok(warnings)
 }
 
 /// The start of `name`, to quote in a message.
