@@ -47,10 +47,12 @@ pub struct ClarabelSolver {
     unscaled: Vec<f64>,
 }
 
-/// Largest relative constraint violation and duality gap of an optimum reported `optimal`:
-/// clarabel's own tolerances for an "almost solved" problem (1e-4 on feasibility, 5e-5 on the
-/// gap), so that the check rejects what is wrong, not what is merely less precise.
-const OPTIMUM_TOLERANCE: f64 = 1e-4;
+/// Largest relative constraint violation (of α, or of the force scale where α is smaller) and
+/// duality gap of an optimum reported `optimal`. Clarabel's own tolerance for an "almost
+/// solved" problem, 1e-4, let optima through whose α was 1e-3 off, or twice the exact one on a
+/// problem at a knife edge (found by fuzzing against the simplex); at 1e-6 such optima are
+/// reported as failed, while the solver's 1e-10 tolerances keep ordinary problems well inside.
+const OPTIMUM_TOLERANCE: f64 = 1e-6;
 
 /// The largest finite magnitude of an activation's bounds (0 for a column free both ways, whose
 /// reaction is then measured in units of its matrix column).
@@ -314,8 +316,10 @@ impl DirectionSolver for ClarabelSolver {
                 let gap = (sol.obj_val - sol.obj_val_dual).abs();
                 self.layout.write_optimum(&self.unscaled, out);
                 let violation = constraint_violation(&self.problem, s, out);
+                // Relative to α, or to the force scale where α is near 0.
                 let alpha = out.alpha.unwrap_or(f64::NAN).abs();
-                let trusted = violation <= OPTIMUM_TOLERANCE * alpha.max(1.0)
+                let scale = alpha.max(self.units[super::layout::ALPHA]).max(1.0);
+                let trusted = violation <= OPTIMUM_TOLERANCE * scale
                     && gap <= OPTIMUM_TOLERANCE * sol.obj_val.abs().max(1.0);
                 if !trusted {
                     out.set_without_optimum(

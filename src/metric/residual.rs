@@ -6,13 +6,16 @@ use super::solution::DirectionSolution;
 use nalgebra::{DVector, Vector6};
 
 /// The largest violation of any constraint of `problem` along direction `s` by an optimal
-/// `solution`, in the constraint's own units (N, N·m, activation):
+/// `solution`, in the constraint's own units (N, N·m):
 ///
 /// - wrench balance `‖Σ W_j f_j + Σ τ_j [0; n_j] − α s‖∞`;
 /// - joint equilibrium `‖Jᵀ [f; τ] − M a‖∞`;
 /// - friction: `−ĝ_k·f_j` per unit facet normal of the pyramid, `‖f_t‖ − μ f_n` for the cone,
 ///   `‖f_t‖` and `−f_n` for μ = 0;
-/// - `|τ_j| − γ_j f_n,j`, `f_n,j − N_j`, `lower − a`, `a − upper`.
+/// - `|τ_j| − γ_j f_n,j`, `f_n,j − N_j`;
+/// - `(lower_i − a_i) m_i` and `(a_i − upper_i) m_i`, `m_i = max_r |M_ri|`: the torque an
+///   actuator is made to apply beyond its bounds (an activation a little past the bound of a
+///   strong actuator is a large torque).
 ///
 /// It uses only the forces, moments and activations, not the back end's variables, so it checks
 /// any back end. Returns +∞ for a solution that is not optimal.
@@ -65,9 +68,11 @@ pub fn constraint_violation(
         let joint = t.jacobian.transpose() * load - &t.actuation.matrix * &a;
         worst = worst.max(joint.amax());
         for i in 0..a.len() {
+            // In torque: how much beyond its bounds the actuator is made to act.
+            let reach = t.actuation.matrix.column(i).amax();
             worst = worst
-                .max(t.actuation.lower[i] - a[i])
-                .max(a[i] - t.actuation.upper[i]);
+                .max((t.actuation.lower[i] - a[i]) * reach)
+                .max((a[i] - t.actuation.upper[i]) * reach);
         }
     }
     worst
