@@ -611,3 +611,38 @@ fn transmissions_beyond_the_solvers_force_scale_are_refused() {
         assert!((a - b).abs() <= 1e-6 * scale, "{s:?} {c:?}");
     }
 }
+
+#[test]
+fn clarabel_never_reports_an_optimum_past_a_strong_actuators_bound() {
+    // Found by fuzzing: a fourth actuator of 56,388 N·m per unit with bounds [0, 73,295]. Along
+    // the third direction the exact α is 17.84 (the simplex; a closed form holds a3 = 0);
+    // clarabel reported 38.64 as optimal with a3 = −2e-5, a violation of a millionth of its
+    // bound and of a newton-metre in torque.
+    let path = Path::new(env!("CARGO_MANIFEST_DIR"))
+        .join("tests/data/fuzz/found/knife_edge_activation.json");
+    let alpha = |backend: &str| {
+        let out = tendongrasp(&[
+            "solve",
+            path.to_str().unwrap(),
+            "--backend",
+            backend,
+            "--json",
+        ]);
+        assert_eq!(
+            out.status.code(),
+            Some(0),
+            "{}",
+            String::from_utf8_lossy(&out.stderr)
+        );
+        let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+        v["directions"][2]["alpha"].as_f64()
+    };
+    let exact = alpha("simplex").unwrap();
+    assert!((exact - 17.837756).abs() < 1e-5, "{exact}");
+    if let Some(a) = alpha("clarabel") {
+        assert!(
+            (a - exact).abs() <= 1e-4 * exact,
+            "clarabel: {a}, exact {exact}"
+        );
+    }
+}
