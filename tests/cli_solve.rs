@@ -1,24 +1,13 @@
 //! `tendongrasp solve` end to end: the bundled example, JSON output, and bad input.
 
-use std::path::PathBuf;
-use std::process::{Command, Output};
+mod common;
 
-fn tendongrasp(args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_tendongrasp"))
-        .args(args)
-        .current_dir(env!("CARGO_MANIFEST_DIR"))
-        .output()
-        .expect("run tendongrasp")
-}
+use common::tendongrasp;
+use std::path::PathBuf;
 
 /// Writes `text` to a fresh file in the test's temporary folder.
 fn write(name: &str, text: &str) -> PathBuf {
-    let dir = std::path::Path::new(env!("CARGO_TARGET_TMPDIR"))
-        .join(format!("tendongrasp-cli-{}", std::process::id()));
-    std::fs::create_dir_all(&dir).unwrap();
-    let path = dir.join(name);
-    std::fs::write(&path, text).unwrap();
-    path
+    common::write_file(&common::scratch_folder("cli"), name, text)
 }
 
 const VALID: &str = r#"{

@@ -3,26 +3,18 @@
 //! large-mesh advice names the command's own scale setting, and a hand without grasp types is
 //! named.
 
+mod common;
+
+use common::tendongrasp as run;
 use std::path::PathBuf;
-use std::process::{Command, Output};
+use std::process::Output;
 
 fn project() -> PathBuf {
     PathBuf::from(env!("CARGO_MANIFEST_DIR"))
 }
 
 fn scratch(name: &str) -> PathBuf {
-    let dir = std::path::Path::new(env!("CARGO_TARGET_TMPDIR"))
-        .join(format!("tendongrasp-hostile-cli-{}", std::process::id()));
-    std::fs::create_dir_all(&dir).unwrap();
-    dir.join(name)
-}
-
-fn run(args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_tendongrasp"))
-        .args(args)
-        .current_dir(project())
-        .output()
-        .unwrap()
+    common::scratch_folder("hostile-cli").join(name)
 }
 
 fn stderr(output: &Output) -> String {

@@ -2,6 +2,9 @@
 //! never quote a file that is not of the expected kind, meaningless values are refused, and
 //! messages name the file, the line and the field.
 
+mod common;
+
+use common::{tendongrasp, write_file as write};
 use nalgebra::{Isometry3, Point3, Vector3};
 use std::path::{Path, PathBuf};
 use std::process::{Command, Output};
@@ -9,26 +12,7 @@ use tendongrasp::object::{load_mesh, Collider, ObjectShape, TriangleMesh};
 use tendongrasp::task::Task;
 
 fn folder(test: &str) -> PathBuf {
-    let dir = std::path::Path::new(env!("CARGO_TARGET_TMPDIR")).join(format!(
-        "tendongrasp-hostile-files-{}-{test}",
-        std::process::id()
-    ));
-    std::fs::create_dir_all(&dir).unwrap();
-    dir
-}
-
-fn write(dir: &Path, name: &str, bytes: impl AsRef<[u8]>) -> PathBuf {
-    let path = dir.join(name);
-    std::fs::write(&path, bytes).unwrap();
-    path
-}
-
-fn tendongrasp(args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_tendongrasp"))
-        .args(args)
-        .current_dir(env!("CARGO_MANIFEST_DIR"))
-        .output()
-        .expect("run tendongrasp")
+    common::scratch_folder(&format!("hostile-files-{test}"))
 }
 
 /// The command fails with a message (exit 1, not a panic's 101) containing every one of

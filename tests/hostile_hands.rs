@@ -2,32 +2,16 @@
 //! found is an error naming the file, the line and the field (or a warning), never a panic, a
 //! stack overflow, a hang or a silent acceptance.
 
+mod common;
+
+use common::{tendongrasp, write_file as write};
 use std::path::{Path, PathBuf};
-use std::process::{Command, Output};
+use std::process::Output;
 use tendongrasp::hand::{load_hand, HandState, MAX_MJCF_BYTES};
 
 /// A fresh folder for one test's files.
 fn folder(test: &str) -> PathBuf {
-    let dir = std::path::Path::new(env!("CARGO_TARGET_TMPDIR")).join(format!(
-        "tendongrasp-hostile-hands-{}-{test}",
-        std::process::id()
-    ));
-    std::fs::create_dir_all(&dir).unwrap();
-    dir
-}
-
-fn write(dir: &Path, name: &str, text: &str) -> PathBuf {
-    let path = dir.join(name);
-    std::fs::write(&path, text).unwrap();
-    path
-}
-
-fn tendongrasp(args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_tendongrasp"))
-        .args(args)
-        .current_dir(env!("CARGO_MANIFEST_DIR"))
-        .output()
-        .expect("run tendongrasp")
+    common::scratch_folder(&format!("hostile-hands-{test}"))
 }
 
 /// The command fails with a message (exit 1, not a panic's 101 or an abort) containing every
@@ -86,11 +70,11 @@ fn mjcf(range: &str, forcerange: &str) -> String {
 fn inverted_ranges_and_non_finite_urdf_numbers_are_load_errors() {
     let dir = folder("numbers");
     load_fails(
-        &write(&dir, "range.xml", &mjcf("60 -60", "-1 1")),
+        &write(&dir, "range.xml", mjcf("60 -60", "-1 1")),
         &[":3:", "<joint>", "range", "exceeds"],
     );
     load_fails(
-        &write(&dir, "forcerange.xml", &mjcf("-60 60", "1 -1")),
+        &write(&dir, "forcerange.xml", mjcf("-60 60", "1 -1")),
         &[":8:", "<motor>", "forcerange", "exceeds"],
     );
     let urdf_cases = [
@@ -139,7 +123,7 @@ fn inverted_ranges_and_non_finite_urdf_numbers_are_load_errors() {
     ];
     for (name, from, to, word) in urdf_cases {
         assert!(URDF.contains(from), "{name}");
-        load_fails(&write(&dir, name, &URDF.replacen(from, to, 1)), &[word]);
+        load_fails(&write(&dir, name, URDF.replacen(from, to, 1)), &[word]);
     }
     // What panicked in `f64::clamp` and inside parry is now refused before it starts.
     let targets = write(
@@ -165,7 +149,7 @@ fn inverted_ranges_and_non_finite_urdf_numbers_are_load_errors() {
 #[test]
 fn a_target_at_1e200_m_is_an_error_not_a_panic() {
     let dir = folder("far");
-    let hand = write(&dir, "hand.xml", &mjcf("-60 60", "-1 1"));
+    let hand = write(&dir, "hand.xml", mjcf("-60 60", "-1 1"));
     let targets = write(
         &dir,
         "targets.json",
@@ -242,7 +226,7 @@ fn includes_are_read_once_each_and_within_the_budget() {
         write(
             &dir,
             &format!("f{i}.xml"),
-            &format!("<mujoco>{includes}<size njmax=\"1\"/></mujoco>"),
+            format!("<mujoco>{includes}<size njmax=\"1\"/></mujoco>"),
         );
     }
     let main = write(
@@ -263,7 +247,7 @@ fn includes_are_read_once_each_and_within_the_budget() {
         write(&dir, &format!("big{k}.xml"), &comment);
         includes += &format!("<include file=\"big{k}.xml\"/>");
     }
-    let main = write(&dir, "big.xml", &format!("<mujoco>{includes}</mujoco>"));
+    let main = write(&dir, "big.xml", format!("<mujoco>{includes}</mujoco>"));
     load_fails_naming(
         &main,
         "big.xml",
@@ -317,7 +301,7 @@ fn questionable_hand_files_are_errors_or_warnings() {
     // is MJCF (not "a cycle").
     let urdf_as_xml = load_hand(&write(&dir, "robot.xml", URDF)).unwrap();
     assert_eq!(urdf_as_xml.bodies.len(), 4);
-    let mjcf_as_urdf = load_hand(&write(&dir, "mujoco.urdf", &mjcf("-60 60", "-1 1"))).unwrap();
+    let mjcf_as_urdf = load_hand(&write(&dir, "mujoco.urdf", mjcf("-60 60", "-1 1"))).unwrap();
     assert_eq!(mjcf_as_urdf.actuators.len(), 1);
 
     let urdf_cases = [
@@ -361,7 +345,7 @@ fn questionable_hand_files_are_errors_or_warnings() {
         load_fails(&write(&dir, name, &text), &words);
     }
     // A moving joint without an effort gets no motor, and a warning says so.
-    let path = write(&dir, "no_effort.urdf", &URDF.replace(" effort=\"1.0\"", ""));
+    let path = write(&dir, "no_effort.urdf", URDF.replace(" effort=\"1.0\"", ""));
     let model = load_hand(&path).unwrap();
     assert_eq!(model.actuators.len(), 1);
     assert!(
@@ -391,7 +375,7 @@ fn hands_beyond_the_joint_and_geom_limits_are_refused_at_load() {
     let geoms = write(
         &dir,
         "geoms.xml",
-        &format!("<mujoco><worldbody><body name=\"b\"><joint name=\"j\" type=\"hinge\"/>{spheres}</body></worldbody></mujoco>"),
+        format!("<mujoco><worldbody><body name=\"b\"><joint name=\"j\" type=\"hinge\"/>{spheres}</body></worldbody></mujoco>"),
     );
     load_fails(&geoms, &["600 collision geoms", "512"]);
     // A chain of 1100 hinges, beyond the metric's 1024 joints.
@@ -404,7 +388,7 @@ fn hands_beyond_the_joint_and_geom_limits_are_refused_at_load() {
     let joints = write(
         &dir,
         "joints.xml",
-        &format!("<mujoco><worldbody>{chain}</worldbody></mujoco>"),
+        format!("<mujoco><worldbody>{chain}</worldbody></mujoco>"),
     );
     load_fails(&joints, &["1100 joints", "1024"]);
 }
@@ -479,7 +463,7 @@ fn what_mujocos_schema_does_not_know_is_named_and_what_it_accepts_loads() {
          <keyframe><key qpos=\"0.1\"/></keyframe>\
          <equality><joint joint1=\"j\"/></equality></mujoco>",
     );
-    let plain = load_hand(&write(&dir, "plain.xml", &mjcf("-60 60", "-1 1"))).unwrap();
+    let plain = load_hand(&write(&dir, "plain.xml", mjcf("-60 60", "-1 1"))).unwrap();
     let model = load_hand(&write(&dir, "unused.xml", &unused)).unwrap();
     assert_eq!(model.joints.len(), plain.joints.len());
     assert_eq!(model.joints[0].range, plain.joints[0].range);

@@ -86,41 +86,9 @@ fn grid_bounds_hold_the_exact_signed_distance_and_are_tight_near_the_surface() {
     }
 }
 
-/// A collider's core points and radius, as [`ObjectShape::penetration`] documents them.
-fn core(collider: &Collider) -> (Vec<Point3<f64>>, f64) {
-    match collider {
-        Collider::Sphere { radius } => (vec![Point3::origin()], *radius),
-        Collider::Capsule {
-            half_length,
-            radius,
-        } => (
-            (0..9)
-                .map(|k| Point3::new(0.0, 0.0, half_length * (k as f64 / 4.0 - 1.0)))
-                .collect(),
-            *radius,
-        ),
-        Collider::Box { half_extents: h } => {
-            let mut points = Vec::new();
-            for i in -1..=1 {
-                for j in -1..=1 {
-                    for k in -1..=1 {
-                        if (i, j, k) != (0, 0, 0) {
-                            points.push(Point3::from(
-                                h.component_mul(&Vector3::new(i as f64, j as f64, k as f64)),
-                            ));
-                        }
-                    }
-                }
-            }
-            (points, 0.0)
-        }
-        Collider::ConvexHull { core, .. } => (core.to_vec(), 0.0),
-    }
-}
-
 /// The exact deepest core point: `max (r − φ(x))` with `φ` from the BVH query.
 fn exact_deepest(shape: &ObjectShape, collider: &Collider, pose: &Isometry3<f64>) -> f64 {
-    let (points, radius) = core(collider);
+    let (points, radius) = collider.core();
     points
         .iter()
         .map(|x| radius - shape.signed_distance(&(pose * x)).unwrap())
@@ -179,7 +147,7 @@ fn deepest_points_equal_the_exact_maximum_when_penetrating_and_never_overstate_c
                 );
                 // The reported point is a deepest one, with its nearest face's normal.
                 let exact_at = shape.signed_distance(&got.core_point).unwrap();
-                assert!((core(collider).1 - exact_at - want).abs() <= 1e-12);
+                assert!((collider.core().1 - exact_at - want).abs() <= 1e-12);
                 assert_eq!(got.normal, shape.closest_point(&got.core_point).normal);
             } else {
                 assert!(got.depth < 0.0 && got.depth >= want - 1e-12, "{name}");

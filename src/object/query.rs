@@ -261,8 +261,9 @@ impl Collider {
     }
 
     /// Points of the collider's core and the radius around them (see
-    /// [`ObjectShape::penetration`]).
-    fn core(&self) -> (Vec<Point3<f64>>, f64) {
+    /// [`ObjectShape::penetration`]): its centre for a sphere, 9 points along a capsule's
+    /// axis, a box's 26 corner, edge and face points, a hull's core points.
+    pub fn core(&self) -> (Vec<Point3<f64>>, f64) {
         match self {
             Collider::Sphere { radius } => (vec![Point3::origin()], *radius),
             Collider::Capsule {

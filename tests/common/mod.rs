@@ -167,3 +167,31 @@ pub fn hand_info_json(file: &std::path::Path) -> serde_json::Value {
     );
     serde_json::from_slice(&out.stdout).unwrap()
 }
+
+/// Runs the command-line tool with `args` in the project's folder.
+pub fn tendongrasp(args: &[&str]) -> std::process::Output {
+    std::process::Command::new(env!("CARGO_BIN_EXE_tendongrasp"))
+        .args(args)
+        .current_dir(env!("CARGO_MANIFEST_DIR"))
+        .output()
+        .expect("run tendongrasp")
+}
+
+/// A folder for a test's files under cargo's temporary folder, `tendongrasp-TAG-PID`, created.
+pub fn scratch_folder(tag: &str) -> std::path::PathBuf {
+    let dir = std::path::Path::new(env!("CARGO_TARGET_TMPDIR"))
+        .join(format!("tendongrasp-{tag}-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    dir
+}
+
+/// Writes `bytes` to `dir/name` and returns the path.
+pub fn write_file(
+    dir: &std::path::Path,
+    name: &str,
+    bytes: impl AsRef<[u8]>,
+) -> std::path::PathBuf {
+    let path = dir.join(name);
+    std::fs::write(&path, bytes).unwrap();
+    path
+}
