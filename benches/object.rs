@@ -125,6 +125,11 @@ fn queries(c: &mut Criterion, name: &str, mesh: TriangleMesh) {
         });
     }
     group.finish();
+    build(c, name, &mesh);
+}
+
+/// The build of an object's query structures (BVH and distance grid) from its repaired mesh.
+fn build(c: &mut Criterion, name: &str, mesh: &TriangleMesh) {
     let mut group = c.benchmark_group(format!("object/{name}"));
     group.sample_size(10);
     group.bench_function("build", |b| {
@@ -152,20 +157,7 @@ fn objects(c: &mut Criterion) {
         mesh.triangles.len(),
         shape.distance_grid().unwrap().heap_bytes() as f64 / 1e6
     );
-    let mut group = c.benchmark_group("object/25cm_100k_triangles");
-    group.sample_size(10);
-    group.bench_function("build", |b| {
-        b.iter(|| {
-            black_box(
-                ObjectShape::new(mesh.clone(), true)
-                    .unwrap()
-                    .mesh()
-                    .triangles
-                    .len(),
-            )
-        })
-    });
-    group.finish();
+    build(c, "25cm_100k_triangles", &mesh);
     let (mesh, _) = repair(&sphere(0.05, 158));
     let mesh = &mesh;
     let mut group = c.benchmark_group("object/sampling");
