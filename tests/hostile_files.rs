@@ -285,25 +285,30 @@ fn a_subnormal_coordinate_does_not_break_the_bvh() {
     mesh_fails(&tiny, &["bounds", "across", "scale"]);
 }
 
+/// `solve PATH --json --backend BACKEND`, which must succeed: its JSON result.
+fn solve_json(path: &Path, backend: &str) -> serde_json::Value {
+    let out = tendongrasp(&[
+        "solve",
+        path.to_str().unwrap(),
+        "--json",
+        "--backend",
+        backend,
+    ]);
+    assert!(
+        out.status.success(),
+        "{backend}: {}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    serde_json::from_slice(&out.stdout).unwrap()
+}
+
 #[test]
 fn clarabel_is_right_for_caps_of_a_billion_newtons() {
     let dir = folder("clarabel");
     let bottle = std::fs::read_to_string("problems/bottle_abstract.json").unwrap();
     let path = write(&dir, "big.json", bottle.replace("13.94", "1e9"));
     for backend in ["simplex", "clarabel"] {
-        let out = tendongrasp(&[
-            "solve",
-            path.to_str().unwrap(),
-            "--json",
-            "--backend",
-            backend,
-        ]);
-        assert!(
-            out.status.success(),
-            "{}",
-            String::from_utf8_lossy(&out.stderr)
-        );
-        let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+        let v = solve_json(&path, backend);
         // Along ±x one contact pushes with its full cap: α = 1e9.
         for d in [1, 2] {
             let alpha = v["directions"][d]["alpha"].as_f64().unwrap();
@@ -323,14 +328,7 @@ fn clarabel_is_right_for_caps_of_a_billion_newtons() {
         bottle.replacen("13.94", "4294967296", 1),
     );
     for backend in ["simplex", "clarabel"] {
-        let out = tendongrasp(&[
-            "solve",
-            path.to_str().unwrap(),
-            "--json",
-            "--backend",
-            backend,
-        ]);
-        let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+        let v = solve_json(&path, backend);
         let alpha = v["directions"][1]["alpha"].as_f64().unwrap();
         assert!((alpha - 13.94).abs() <= 1e-6, "{backend}: α = {alpha}");
     }
@@ -571,16 +569,7 @@ fn transmissions_beyond_the_solvers_force_scale_are_refused() {
     // At forces of 2e6 N both back ends agree.
     let path = write(&dir, "1e5.json", scaled("matrix", 1e5));
     let q = |backend: &str| {
-        let out = tendongrasp(&[
-            "solve",
-            path.to_str().unwrap(),
-            "--backend",
-            backend,
-            "--json",
-        ]);
-        assert_eq!(out.status.code(), Some(0));
-        let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
-        v["directions"]
+        solve_json(&path, backend)["directions"]
             .as_array()
             .unwrap()
             .iter()
@@ -604,23 +593,7 @@ fn clarabel_never_reports_an_optimum_past_a_strong_actuators_bound() {
     // bound and of a newton-metre in torque.
     let path = Path::new(env!("CARGO_MANIFEST_DIR"))
         .join("tests/data/fuzz/found/knife_edge_activation.json");
-    let alpha = |backend: &str| {
-        let out = tendongrasp(&[
-            "solve",
-            path.to_str().unwrap(),
-            "--backend",
-            backend,
-            "--json",
-        ]);
-        assert_eq!(
-            out.status.code(),
-            Some(0),
-            "{}",
-            String::from_utf8_lossy(&out.stderr)
-        );
-        let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
-        v["directions"][2]["alpha"].as_f64()
-    };
+    let alpha = |backend: &str| solve_json(&path, backend)["directions"][2]["alpha"].as_f64();
     let exact = alpha("simplex").unwrap();
     assert!((exact - 17.837756).abs() < 1e-5, "{exact}");
     if let Some(a) = alpha("clarabel") {
