@@ -77,11 +77,6 @@ pub fn error_message(error: &anyhow::Error) -> String {
     message
 }
 
-/// The advice the mesh loader gives with its warning about a mesh over 2 m across
-/// (`tendongrasp::object::load_mesh`): the flag of `object info` and `object sample`, for a
-/// mesh read at scale 1.
-const LOADER_SCALE_ADVICE: &str = "pass --scale 0.001";
-
 /// Where a command takes the mesh's scale from, for the advice of a large-mesh warning.
 #[derive(Debug, Clone, Copy)]
 pub enum ScaleSetting<'a> {
@@ -91,7 +86,7 @@ pub enum ScaleSetting<'a> {
     Field(&'a str),
 }
 
-/// A mesh loader's warning with its scale advice for the command: the setting the command
+/// A mesh loader's warning with its scale advice ([`tendongrasp::object::MILLIMETRE_ADVICE`]) for the command: the setting the command
 /// reads the scale from, and the value it should have for a file in millimetres (the current
 /// `scale` / 1000). Other warnings are returned as they are.
 pub fn scale_warning(warning: &str, scale: f64, setting: ScaleSetting) -> String {
@@ -100,7 +95,7 @@ pub fn scale_warning(warning: &str, scale: f64, setting: ScaleSetting) -> String
         ScaleSetting::Flag(flag) => format!("pass {flag} {value}"),
         ScaleSetting::Field(file) => format!("set `object_scale` to {value} in {file}"),
     };
-    warning.replace(LOADER_SCALE_ADVICE, &advice)
+    warning.replace(tendongrasp::object::MILLIMETRE_ADVICE, &advice)
 }
 
 /// Replaces Rust's panic output (a message and a backtrace hint) with a short report: a panic is

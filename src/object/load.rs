@@ -30,6 +30,10 @@ pub struct LoadedMesh {
     pub warnings: Vec<String>,
 }
 
+/// The advice ending the warning for a mesh over 2 m across (`object`'s flag; other commands
+/// replace it with their own setting).
+pub const MILLIMETRE_ADVICE: &str = "pass --scale 0.001";
+
 /// Loads the mesh at `path` (format from the extension: `.obj`, `.stl`, `.ply`, or MuJoCo's
 /// binary `.msh`) and multiplies every coordinate by `scale` (1 for a file in metres, 0.001 for
 /// millimetres). See [`load_mesh_scaled`].
@@ -122,7 +126,7 @@ pub fn load_mesh_scaled(path: &Path, scale: [f64; 3]) -> Result<LoadedMesh, Obje
     let extent = (hi - lo).amax();
     if extent > 2.0 {
         warnings.push(format!(
-            "{}: the mesh is {extent:.1} m across; if the file is in millimetres, pass --scale 0.001",
+            "{}: the mesh is {extent:.1} m across; if the file is in millimetres, {MILLIMETRE_ADVICE}",
             path.display()
         ));
     }

@@ -24,7 +24,8 @@ pub mod shapes;
 pub use error::ObjectError;
 pub use grid::{DistanceGrid, EXACT_BAND};
 pub use load::{
-    load_mesh, load_mesh_scaled, LoadedMesh, MAX_COORDINATE, MAX_MESH_FILE_BYTES, MIN_EXTENT,
+    load_mesh, load_mesh_scaled, LoadedMesh, MAX_COORDINATE, MAX_MESH_FILE_BYTES,
+    MILLIMETRE_ADVICE, MIN_EXTENT,
 };
 pub use mass::MassProperties;
 pub use mesh::TriangleMesh;
