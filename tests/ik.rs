@@ -3,13 +3,13 @@
 //! the Shadow hand's J1 ≤ J2; unreachable targets are reported; the residual's Jacobian
 //! matches finite differences; `fit` writes a grasp and never overwrites one unasked.
 
-use argmin::core::{Jacobian, Operator};
-use nalgebra::{Isometry3, Point3, Translation3, UnitQuaternion, Vector3};
+use nalgebra::{DMatrix, DVector, Isometry3, Point3, Translation3, UnitQuaternion, Vector3};
 use rand::{RngExt, SeedableRng};
 use rand_chacha::ChaCha8Rng;
 use std::path::PathBuf;
 use tendongrasp::grasp::Scene;
 use tendongrasp::hand::{load_hand, HandModel, HandState};
+use tendongrasp::ik::levenberg_marquardt::LeastSquares;
 use tendongrasp::ik::{fit, FitOptions, FitProblem, IkError, Obstacle, Target};
 
 fn project() -> PathBuf {
@@ -175,7 +175,13 @@ fn unreachable_targets_are_reported_with_the_best_pose() {
     ) {
         Err(IkError::Unreachable { reason, fit }) => {
             assert!(reason.contains("mm from its target"), "{reason}");
-            assert!(fit.position_residual() > 0.1);
+            // The thumb and first-finger pads are at most about 22 cm apart: the best pose
+            // leaves one of them at least (40 − 22)/2 cm from its target.
+            assert!(
+                fit.position_residual() > 0.085,
+                "{}",
+                fit.position_residual()
+            );
             check_limits(&model, &fit.qpos);
         }
         other => panic!("expected unreachable, got {other:?}"),
@@ -237,15 +243,20 @@ fn residual_jacobian_matches_finite_differences() {
         &FitOptions::default(),
     );
     let x = problem.start();
-    let r = problem.apply(&x).unwrap();
-    let j = problem.jacobian(&x).unwrap();
+    let (m, n) = problem.size();
+    let evaluate = |x: &DVector<f64>| {
+        let (mut r, mut j) = (DVector::zeros(m), DMatrix::zeros(m, n));
+        problem.evaluate(x, &mut r, &mut j);
+        (r, j)
+    };
+    let (r, j) = evaluate(&x);
     let penetrating = (6 * targets.len()..r.len()).filter(|&i| r[i] > 0.0).count();
     assert!(penetrating > 0, "the test pose should penetrate the bottle");
     let h = 1e-7;
     for c in 0..x.len() {
         let mut y = x.clone();
         y[c] += h;
-        let r1 = problem.apply(&y).unwrap();
+        let (r1, _) = evaluate(&y);
         for row in 0..r.len() {
             let fd = (r1[row] - r[row]) / h;
             // Residuals are in millimetres: 1e-3 is a relative error of ~1e-6 here.

@@ -10,8 +10,8 @@
 //! pose with Q = 0 is counted as rejected for `zero_quality`, but keeps its shaping value).
 //!
 //! A [`Workspace`] holds what one search chain reuses: its scene (the shared world and its own
-//! hand pose), the simplex solver moved from candidate to candidate, the self-collision pairs
-//! and the task wrenches in the scene frame. No file is read.
+//! hand pose), the fit's workspace and the simplex solver moved from candidate to candidate, the
+//! self-collision pairs and the task wrenches in the scene frame. No file is read.
 
 use super::assemble::{score_with, task_in_scene, GraspSolver};
 use super::contacts::{detect_contacts, pad_touches, SceneContact, DEFAULT_CONTACT_TOLERANCE};
@@ -21,7 +21,7 @@ use super::scene::Scene;
 use super::targets::relative_path;
 use super::world::World;
 use crate::hand::Reaction;
-use crate::ik::{fit, FitOptions, IkError, Obstacle, Target};
+use crate::ik::{fit_in, FitOptions, FitWorkspace, IkError, Obstacle, Target};
 use crate::metric::Quality;
 use crate::task::Task;
 use nalgebra::{Isometry3, Vector6};
@@ -225,6 +225,8 @@ pub struct Workspace {
     wrenches: Vec<Vector6<f64>>,
     /// The fit's options: the settings', with the self-collision pairs kept apart.
     fit: FitOptions,
+    /// What the fits reuse.
+    fitting: FitWorkspace,
 }
 
 impl Workspace {
@@ -243,6 +245,7 @@ impl Workspace {
             self_pairs,
             wrenches,
             fit,
+            fitting: FitWorkspace::default(),
         }
     }
 
@@ -259,7 +262,8 @@ impl Workspace {
             shape: &world.object,
             pose: world.object_pose,
         };
-        let fitted = fit(
+        let fitted = fit_in(
+            &mut self.fitting,
             &world.hand,
             &candidate.targets,
             candidate.base_pose,

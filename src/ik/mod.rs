@@ -16,10 +16,10 @@ pub mod residual;
 
 pub use residual::{FitProblem, Target};
 
-use crate::hand::HandModel;
+use crate::hand::{HandModel, HandState};
 use crate::object::ObjectShape;
 use argmin::core::{Executor, State};
-use levenberg_marquardt::LevenbergMarquardt;
+use levenberg_marquardt::{LevenbergMarquardt, LmBuffers};
 use nalgebra::Isometry3;
 use thiserror::Error;
 
@@ -133,8 +133,48 @@ pub enum IkError {
     Solver(String),
 }
 
+/// What fits of one hand reuse: its kinematic state and the solver's vectors and matrices, so
+/// that a fit allocates only its result once they are sized.
+#[derive(Debug, Clone, Default)]
+pub struct FitWorkspace {
+    state: Option<HandState>,
+    buffers: LmBuffers,
+}
+
+impl FitWorkspace {
+    /// The state, made anew when `model`'s sizes differ from the one it was made for.
+    fn take_state(&mut self, model: &HandModel) -> HandState {
+        match self.state.take() {
+            Some(s) if s.qpos.len() == model.nq && s.body_pos.len() == model.bodies.len() => s,
+            _ => HandState::new(model),
+        }
+    }
+}
+
 /// Fits pads to targets from a start (see the module's documentation).
 pub fn fit(
+    model: &HandModel,
+    targets: &[Target],
+    start_base: Isometry3<f64>,
+    start_qpos: &[f64],
+    obstacle: Option<Obstacle>,
+    options: &FitOptions,
+) -> Result<Fit, IkError> {
+    let mut workspace = FitWorkspace::default();
+    fit_in(
+        &mut workspace,
+        model,
+        targets,
+        start_base,
+        start_qpos,
+        obstacle,
+        options,
+    )
+}
+
+/// [`fit`] in a workspace reused from fit to fit (a search chain's).
+pub fn fit_in(
+    workspace: &mut FitWorkspace,
     model: &HandModel,
     targets: &[Target],
     start_base: Isometry3<f64>,
@@ -157,39 +197,39 @@ pub fn fit(
             return Err(IkError::BadTarget(k));
         }
     }
-    let problem = FitProblem::new(
+    let problem = FitProblem::with_state(
         model,
         targets,
         obstacle,
         start_base,
         start_qpos.to_vec(),
         options,
+        workspace.take_state(model),
     );
-    let x0 = problem.start();
+    let mut buffers = std::mem::take(&mut workspace.buffers);
+    buffers.resize(problem.residual_count(), problem.variable_count());
+    problem.write_start(buffers.point_mut());
     // Stop once every residual is far inside its tolerance (residuals are in millimetres).
     let target_cost = 0.5 * (1e-3 * options.position_tolerance * residual::POSITION_WEIGHT).powi(2);
-    let mut executor = Executor::new(problem, LevenbergMarquardt::default()).configure(|s| {
-        s.param(x0)
-            .max_iters(options.max_iterations)
-            .target_cost(target_cost)
-    });
+    let mut executor = Executor::new(problem, LevenbergMarquardt::new(buffers))
+        .configure(|s| s.max_iters(options.max_iterations).target_cost(target_cost));
     if let Some(deadline) = options.deadline {
         executor = executor.timeout(deadline.saturating_duration_since(std::time::Instant::now()));
     }
     let result = executor.run().map_err(|e| IkError::Solver(e.to_string()))?;
     let iterations = result.state().get_iter();
-    let x = result
-        .state()
-        .get_best_param()
-        .cloned()
-        .ok_or_else(|| IkError::Solver("no result".into()))?;
+    let buffers = result.solver.into_buffers();
     let problem = result
-        .problem()
         .problem
-        .as_ref()
+        .problem
         .ok_or_else(|| IkError::Solver("the problem was not returned".into()))?;
-    let (base_pose, qpos) = problem.pose(&x);
-    let fit = measure(model, targets, base_pose, qpos, obstacle, iterations);
+    let (base_pose, qpos) = problem.pose(buffers.point());
+    workspace.buffers = buffers;
+    let mut state = problem.into_state();
+    let fit = measure(
+        model, &mut state, targets, base_pose, qpos, obstacle, iterations,
+    );
+    workspace.state = Some(state);
     let mut off = Vec::new();
     if fit.position_residual() > options.position_tolerance {
         off.push(format!(
@@ -221,16 +261,16 @@ pub fn fit(
     }
 }
 
-/// The residuals of a pose.
+/// The residuals of a pose, evaluated in `state`.
 fn measure(
     model: &HandModel,
+    state: &mut HandState,
     targets: &[Target],
     base_pose: Isometry3<f64>,
     qpos: Vec<f64>,
     obstacle: Option<Obstacle>,
     iterations: u64,
 ) -> Fit {
-    let mut state = crate::hand::HandState::new(model);
     state.qpos.copy_from_slice(&qpos);
     state.forward(model);
     let (position_errors, normal_errors) = targets

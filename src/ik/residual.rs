@@ -23,11 +23,10 @@
 //! `a` to `b` (both points held on their bodies; the base moves both alike). Weights: `w_p = 1000` (residuals in millimetres), `w_d = 4 w_p`,
 //! `w_n = 10` (a unit of normal mismatch counts as 10 mm).
 
-use super::levenberg_marquardt::Project;
+use super::levenberg_marquardt::LeastSquares;
 use super::{FitOptions, Obstacle};
 use crate::hand::{HandModel, HandState, Inequality, JointKind};
 use crate::object::Collider;
-use argmin::core::{Error, Jacobian, Operator};
 use nalgebra::{DMatrix, DVector, Isometry3, Matrix3, Translation3, UnitQuaternion, Vector3};
 use std::cell::RefCell;
 
@@ -75,7 +74,7 @@ pub struct FitProblem<'a> {
     pub(super) targets: &'a [Target],
     pub(super) obstacle: Option<Obstacle<'a>>,
     /// Colliders of the collision geoms, for the penetration rows.
-    colliders: Vec<(usize, Collider)>,
+    colliders: Vec<(usize, &'a Collider)>,
     /// Depth below which penetration costs nothing (m).
     penetration_slack: f64,
     /// Whether the base moves.
@@ -107,6 +106,22 @@ impl<'a> FitProblem<'a> {
         start_qpos: Vec<f64>,
         options: &FitOptions,
     ) -> Self {
+        let state = HandState::new(model);
+        Self::with_state(
+            model, targets, obstacle, start_base, start_qpos, options, state,
+        )
+    }
+
+    /// [`FitProblem::new`] with a state of the model's to evaluate in (reused across fits).
+    pub(super) fn with_state(
+        model: &'a HandModel,
+        targets: &'a [Target],
+        obstacle: Option<Obstacle<'a>>,
+        start_base: Isometry3<f64>,
+        start_qpos: Vec<f64>,
+        options: &FitOptions,
+        state: HandState,
+    ) -> Self {
         let free_base = !options.fixed_base;
         let locked = &options.locked;
         let penetration_slack = 0.5 * options.penetration_tolerance;
@@ -129,7 +144,7 @@ impl<'a> FitProblem<'a> {
         let colliders = if obstacle.is_some_and(|o| o.shape.is_watertight()) {
             (0..model.geoms.len())
                 .filter(|&g| model.geoms[g].collision)
-                .filter_map(|g| Some((g, model.colliders[g].clone()?)))
+                .filter_map(|g| Some((g, model.colliders[g].as_ref()?)))
                 .collect()
         } else {
             Vec::new()
@@ -154,8 +169,13 @@ impl<'a> FitProblem<'a> {
                 .collect(),
             lower,
             upper,
-            state: RefCell::new(HandState::new(model)),
+            state: RefCell::new(state),
         }
+    }
+
+    /// The state the problem evaluates in, at the last point evaluated.
+    pub(super) fn into_state(self) -> HandState {
+        self.state.into_inner()
     }
 
     /// The number of variables.
@@ -166,6 +186,12 @@ impl<'a> FitProblem<'a> {
     /// The starting point's variables.
     pub fn start(&self) -> DVector<f64> {
         let mut x = DVector::zeros(self.variable_count());
+        self.write_start(&mut x);
+        x
+    }
+
+    /// Writes the starting point's variables into `x` (of [`FitProblem::variable_count`]).
+    pub fn write_start(&self, x: &mut DVector<f64>) {
         let offset = if self.free_base {
             x.fixed_rows_mut::<3>(0)
                 .copy_from(&self.start_base.translation.vector);
@@ -176,12 +202,18 @@ impl<'a> FitProblem<'a> {
         for (i, &j) in self.joints.iter().enumerate() {
             x[offset + i] = self.start_qpos[self.model.joints[j].qpos_address];
         }
-        x
     }
 
     /// The base pose and joint positions of variables `x`.
     pub fn pose(&self, x: &DVector<f64>) -> (Isometry3<f64>, Vec<f64>) {
         let mut qpos = self.start_qpos.clone();
+        let base = self.place(x, &mut qpos);
+        (base, qpos)
+    }
+
+    /// The base pose of variables `x`, with their joint positions written into `qpos` (whose
+    /// other entries keep the start's values).
+    fn place(&self, x: &DVector<f64>, qpos: &mut [f64]) -> Isometry3<f64> {
         let (base, offset) = if self.free_base {
             let w = Vector3::new(x[3], x[4], x[5]);
             let rotation = UnitQuaternion::from_scaled_axis(w) * self.start_base.rotation;
@@ -195,22 +227,24 @@ impl<'a> FitProblem<'a> {
         for (i, &j) in self.joints.iter().enumerate() {
             qpos[self.model.joints[j].qpos_address] = x[offset + i];
         }
-        (base, qpos)
+        base
     }
 
-    /// The number of residuals: 6 per target, one per collision geom, one per separated pair.
-    fn residual_count(&self) -> usize {
+    /// The number of residuals: 6 per target, then room for one per collision geom and one
+    /// per separated pair (those that are not zero come first, in that order).
+    pub fn residual_count(&self) -> usize {
         6 * self.targets.len() + self.colliders.len() + self.separated.len()
     }
 
-    /// Residuals and, if asked, their Jacobian at `x` (written into a zeroed matrix of
+    /// Residuals and their Jacobian at `x`, written into `r` and `j` (of
     /// [`FitProblem::residual_count`] rows).
-    fn evaluate(&self, x: &DVector<f64>, mut jacobian: Option<&mut DMatrix<f64>>) -> DVector<f64> {
-        let (base, qpos) = self.pose(x);
+    fn residuals(&self, x: &DVector<f64>, r: &mut DVector<f64>, j: &mut DMatrix<f64>) {
         let mut state = self.state.borrow_mut();
-        state.qpos.copy_from_slice(&qpos);
+        state.qpos.copy_from_slice(&self.start_qpos);
+        let base = self.place(x, &mut state.qpos);
         state.forward(self.model);
-        let mut r = DVector::zeros(self.residual_count());
+        r.fill(0.0);
+        j.fill(0.0);
         let rotation = base.rotation;
         let lj = if self.free_base {
             left_jacobian(&Vector3::new(x[3], x[4], x[5]))
@@ -257,29 +291,31 @@ impl<'a> FitProblem<'a> {
                 .copy_from(&((world.coords - t.point) * POSITION_WEIGHT));
             r.fixed_rows_mut::<3>(row + 3)
                 .copy_from(&((n - t.normal) * NORMAL_WEIGHT));
-            if let Some(j) = jacobian.as_deref_mut() {
-                add_point(j, row, 3, b, &p, &|v| v * POSITION_WEIGHT);
-                if self.free_base {
-                    let d = -skew(&n) * lj * NORMAL_WEIGHT;
-                    for c in 0..3 {
-                        for i in 0..3 {
-                            j[(row + 3 + i, 3 + c)] = d[(i, c)];
-                        }
+            add_point(j, row, 3, b, &p, &|v| v * POSITION_WEIGHT);
+            if self.free_base {
+                let d = -skew(&n) * lj * NORMAL_WEIGHT;
+                for c in 0..3 {
+                    for i in 0..3 {
+                        j[(row + 3 + i, 3 + c)] = d[(i, c)];
                     }
                 }
-                state.for_each_angular_column(self.model, b, |dof, v| {
-                    if let Some(var) = dof_variable[dof] {
-                        let d = (rotation * v).cross(&n) * NORMAL_WEIGHT;
-                        for i in 0..3 {
-                            j[(row + 3 + i, var)] = d[i];
-                        }
-                    }
-                });
             }
+            state.for_each_angular_column(self.model, b, |dof, v| {
+                if let Some(var) = dof_variable[dof] {
+                    let d = (rotation * v).cross(&n) * NORMAL_WEIGHT;
+                    for i in 0..3 {
+                        j[(row + 3 + i, var)] = d[i];
+                    }
+                }
+            });
         }
+        // The penetration and overlap rows that are not zero, packed after the targets' (the
+        // rest stay zero: the cost and the normal equations do not depend on the rows' order,
+        // and the solver's work on the Jacobian shrinks to the rows in use).
+        let mut next_row = 6 * self.targets.len();
         if let Some(obstacle) = &self.obstacle {
             let to_object = obstacle.pose.inverse() * base;
-            for (i, (g, collider)) in self.colliders.iter().enumerate() {
+            for (g, collider) in &self.colliders {
                 let geom = &self.model.geoms[*g];
                 let pose = to_object * state.geom_pose(self.model, *g);
                 let Some(deepest) = obstacle.shape.deepest_point(collider, &pose) else {
@@ -289,19 +325,17 @@ impl<'a> FitProblem<'a> {
                 if excess <= 0.0 {
                     continue;
                 }
-                let row = 6 * self.targets.len() + i;
+                let row = next_row;
+                next_row += 1;
                 r[row] = PENETRATION_WEIGHT * excess;
-                if let Some(j) = jacobian.as_deref_mut() {
-                    let n = obstacle.pose.rotation * deepest.normal;
-                    let p = base.inverse() * (obstacle.pose * deepest.core_point);
-                    add_point(j, row, 1, geom.body, &p.coords, &|v| {
-                        Vector3::new(-PENETRATION_WEIGHT * n.dot(&v), 0.0, 0.0)
-                    });
-                }
+                let n = obstacle.pose.rotation * deepest.normal;
+                let p = base.inverse() * (obstacle.pose * deepest.core_point);
+                add_point(j, row, 1, geom.body, &p.coords, &|v| {
+                    Vector3::new(-PENETRATION_WEIGHT * n.dot(&v), 0.0, 0.0)
+                });
             }
         }
-        let first = 6 * self.targets.len() + self.colliders.len();
-        for (i, &[a, b]) in self.separated.iter().enumerate() {
+        for &[a, b] in &self.separated {
             let (Some(ca), Some(cb)) = (&self.model.colliders[a], &self.model.colliders[b]) else {
                 continue;
             };
@@ -316,49 +350,36 @@ impl<'a> FitProblem<'a> {
             if excess <= 0.0 {
                 continue;
             }
-            let row = first + i;
+            let row = next_row;
+            next_row += 1;
             r[row] = PENETRATION_WEIGHT * excess;
-            if let Some(j) = jacobian.as_deref_mut() {
-                let n = c.normal * PENETRATION_WEIGHT;
-                for (body, point, sign) in [
-                    (self.model.geoms[b].body, c.other_point, -1.0),
-                    (self.model.geoms[a].body, c.point, 1.0),
-                ] {
-                    state.for_each_jacobian_column(self.model, body, &point.coords, |dof, v| {
-                        if let Some(var) = dof_variable[dof] {
-                            j[(row, var)] += sign * n.dot(&v);
-                        }
-                    });
-                }
+            let n = c.normal * PENETRATION_WEIGHT;
+            for (body, point, sign) in [
+                (self.model.geoms[b].body, c.other_point, -1.0),
+                (self.model.geoms[a].body, c.point, 1.0),
+            ] {
+                state.for_each_jacobian_column(self.model, body, &point.coords, |dof, v| {
+                    if let Some(var) = dof_variable[dof] {
+                        j[(row, var)] += sign * n.dot(&v);
+                    }
+                });
             }
         }
-        r
     }
 }
 
-impl Operator for FitProblem<'_> {
-    type Param = DVector<f64>;
-    type Output = DVector<f64>;
-
-    fn apply(&self, x: &Self::Param) -> Result<Self::Output, Error> {
-        Ok(self.evaluate(x, None))
+impl LeastSquares for FitProblem<'_> {
+    fn size(&self) -> (usize, usize) {
+        (self.residual_count(), self.variable_count())
     }
-}
 
-impl Jacobian for FitProblem<'_> {
-    type Param = DVector<f64>;
-    type Jacobian = DMatrix<f64>;
-
-    fn jacobian(&self, x: &Self::Param) -> Result<Self::Jacobian, Error> {
-        let mut j = DMatrix::zeros(self.residual_count(), x.len());
-        self.evaluate(x, Some(&mut j));
-        Ok(j)
+    fn evaluate(&self, x: &DVector<f64>, r: &mut DVector<f64>, j: &mut DMatrix<f64>) {
+        self.residuals(x, r, j);
     }
-}
 
-impl Project for FitProblem<'_> {
-    fn bounds(&self) -> (DVector<f64>, DVector<f64>) {
-        (self.lower.clone(), self.upper.clone())
+    fn bounds(&self, lower: &mut DVector<f64>, upper: &mut DVector<f64>) {
+        lower.copy_from(&self.lower);
+        upper.copy_from(&self.upper);
     }
 
     /// Joint ranges as hard bounds, then each inequality `q_a ≤ q_b` of the options: a

@@ -264,38 +264,51 @@ impl Collider {
     /// [`ObjectShape::penetration`]): its centre for a sphere, 9 points along a capsule's
     /// axis, a box's 26 corner, edge and face points, a hull's core points.
     pub fn core(&self) -> (Vec<Point3<f64>>, f64) {
+        let mut points = Vec::new();
+        self.for_each_core_point(|p| points.push(p));
+        (points, self.core_radius())
+    }
+
+    /// The radius around the collider's core points ([`Collider::core`]).
+    pub fn core_radius(&self) -> f64 {
         match self {
-            Collider::Sphere { radius } => (vec![Point3::origin()], *radius),
-            Collider::Capsule {
-                half_length,
-                radius,
-            } => (
-                (0..9)
-                    .map(|k| Point3::new(0.0, 0.0, half_length * (k as f64 / 4.0 - 1.0)))
-                    .collect(),
-                *radius,
-            ),
+            Collider::Sphere { radius } | Collider::Capsule { radius, .. } => *radius,
+            Collider::Box { .. } | Collider::ConvexHull { .. } => 0.0,
+        }
+    }
+
+    /// Calls `visit` with each of the collider's core points ([`Collider::core`]), without
+    /// allocating.
+    pub fn for_each_core_point(&self, mut visit: impl FnMut(Point3<f64>)) {
+        match self {
+            Collider::Sphere { .. } => visit(Point3::origin()),
+            Collider::Capsule { half_length, .. } => {
+                for k in 0..9 {
+                    visit(Point3::new(0.0, 0.0, half_length * (k as f64 / 4.0 - 1.0)));
+                }
+            }
             Collider::Box { half_extents: h } => {
-                let mut points = Vec::with_capacity(27);
                 for i in -1..=1 {
                     for j in -1..=1 {
                         for k in -1..=1 {
                             if (i, j, k) != (0, 0, 0) {
-                                points.push(Point3::new(
-                                    h.x * i as f64,
-                                    h.y * j as f64,
-                                    h.z * k as f64,
-                                ));
+                                visit(Point3::new(h.x * i as f64, h.y * j as f64, h.z * k as f64));
                             }
                         }
                     }
                 }
-                (points, 0.0)
             }
-            Collider::ConvexHull { core, .. } => (core.to_vec(), 0.0),
+            Collider::ConvexHull { core, .. } => core.iter().copied().for_each(visit),
         }
     }
 }
+
+/// The most core points a collider has ([`Collider::core`]).
+const MAX_CORE_POINTS: usize = if MAX_HULL_CORE_POINTS > 26 {
+    MAX_HULL_CORE_POINTS
+} else {
+    26
+};
 
 /// The nearest points of two segments `p0 + s (p1 − p0)`, `q0 + t (q1 − q0)`, `s, t ∈ [0, 1]`
 /// (Ericson, Real-Time Collision Detection, §5.1.9: the unconstrained minimum of
@@ -683,28 +696,52 @@ impl ObjectShape {
                 normal: Vector3::zeros(),
             });
         }
-        let (core, radius) = collider.core();
-        let mut bounded: Vec<(f64, Point3<f64>)> = core
-            .iter()
-            .map(|x| {
-                let x = pose * x;
-                (radius - self.lower_distance(&x), x)
-            })
-            .collect();
-        bounded.sort_by(|a, b| b.0.total_cmp(&a.0));
+        // Each core point's upper bound of depth `r − φ_lower(x)`: first from the grid node
+        // nearest it, and only where that one could reach the surface from all eight of its
+        // cell's nodes. `clear` is the largest bound of the points left out (all below 0).
+        let mut bounded = [(0.0, Point3::origin()); MAX_CORE_POINTS];
+        let mut count = 0;
+        let mut clear: Option<(f64, Point3<f64>)> = None;
+        let radius = collider.core_radius();
+        collider.for_each_core_point(|x| {
+            let x = pose * x;
+            let quick = self.grid.as_ref().and_then(|g| g.quick_lower(&x));
+            if let Some(lower) = quick.filter(|&lower| radius - lower < 0.0) {
+                let most = radius - lower;
+                if clear.is_none_or(|(c, _)| most > c) {
+                    clear = Some((most, x));
+                }
+                return;
+            }
+            if count < MAX_CORE_POINTS {
+                bounded[count] = (radius - self.lower_distance(&x), x);
+                count += 1;
+            }
+        });
+        let bounded = &mut bounded[..count];
+        bounded.sort_unstable_by(|a, b| b.0.total_cmp(&a.0));
+        // A negative depth found is at most the largest bound of the points left out.
+        let with_clear = |d: Deepest| match clear {
+            Some((most, x)) if d.depth < 0.0 && most > d.depth => Deepest {
+                core_point: x,
+                depth: most,
+                normal: Vector3::zeros(),
+            },
+            _ => d,
+        };
         let mut best: Option<Deepest> = None;
-        for &(most, x) in &bounded {
+        for &(most, x) in bounded.iter() {
             let deepest = best.map_or(f64::NEG_INFINITY, |b| b.depth);
             if most <= deepest {
-                return best;
+                return best.map(with_clear);
             }
             if most < 0.0 {
                 // Clear: no remaining point can reach the surface.
-                return Some(Deepest {
+                return Some(with_clear(Deepest {
                     core_point: x,
                     depth: most,
                     normal: Vector3::zeros(),
-                });
+                }));
             }
             let (surface, signed) = self.project(&x);
             let depth = radius - signed;
@@ -716,7 +753,14 @@ impl ObjectShape {
                 });
             }
         }
-        best
+        match best {
+            Some(b) => Some(with_clear(b)),
+            None => clear.map(|(depth, core_point)| Deepest {
+                core_point,
+                depth,
+                normal: Vector3::zeros(),
+            }),
+        }
     }
 
     /// Bounds `[lower, upper]` of the signed distance at `p` from the [`DistanceGrid`] (m;

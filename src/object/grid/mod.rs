@@ -162,6 +162,37 @@ impl DistanceGrid {
         self.values.capacity() * std::mem::size_of::<AtomicU32>() + std::mem::size_of::<Self>()
     }
 
+    /// A lower bound of the signed distance at `x` from the node `v` nearest it alone,
+    /// `g(v) − η(v) − |x − v|` (valid as `φ` is 1-Lipschitz; within about `2δ` of
+    /// [`DistanceGrid::bounds`]' lower bound, at an eighth of its cost): `None` outside the
+    /// grid and where that node is not computed yet.
+    pub(crate) fn quick_lower(&self, x: &Point3<f64>) -> Option<f64> {
+        let mut node = [0usize; 3];
+        let mut offset = Vector3::zeros();
+        for k in 0..3 {
+            let local = (x[k] - self.origin[k]) / self.spacing;
+            if !(local >= 0.0 && local < (self.dims[k] - 1) as f64) {
+                return None;
+            }
+            // Truncation is the floor for the coordinates in the grid.
+            node[k] = (local + 0.5) as usize;
+            offset[k] = local - node[k] as f64;
+        }
+        let [nx, ny, _] = self.dims;
+        let bits = self.values[node[0] + nx * (node[1] + ny * node[2])].load(Ordering::Relaxed);
+        if bits == UNKNOWN {
+            return None;
+        }
+        let g = f32::from_bits(bits) as f64;
+        let band = -2.0 * self.half_diagonal..=EXACT_BAND + self.half_diagonal;
+        let uncertainty = if band.contains(&g) {
+            0.0
+        } else {
+            self.half_diagonal
+        };
+        Some(g - uncertainty - offset.norm() * self.spacing - self.rounding)
+    }
+
     /// Bounds `[lower, upper]` of the signed distance at `x` (m; see the module's
     /// documentation), `None` outside the grid; `exact` is the signed distance, for the nodes
     /// not computed yet.
@@ -170,32 +201,53 @@ impl DistanceGrid {
         x: &Point3<f64>,
         exact: impl Fn(&Point3<f64>) -> f64,
     ) -> Option<[f64; 2]> {
-        let local = (x - self.origin) / self.spacing;
+        // The cell's first node, and x's offsets from it in units of h.
         let mut cell = [0usize; 3];
+        let mut fraction = [0.0; 3];
         for k in 0..3 {
+            let local = (x[k] - self.origin[k]) / self.spacing;
             // Truncation is the floor for the coordinates in the grid.
-            if !(local[k] >= 0.0 && local[k] < (self.dims[k] - 1) as f64) {
+            if !(local >= 0.0 && local < (self.dims[k] - 1) as f64) {
                 return None;
             }
-            cell[k] = local[k] as usize;
+            cell[k] = local as usize;
+            fraction[k] = local - cell[k] as f64;
         }
         let [nx, ny, _] = self.dims;
+        let first = cell[0] + nx * (cell[1] + ny * cell[2]);
+        let layer = nx * ny;
+        let steps = [
+            0,
+            1,
+            nx,
+            nx + 1,
+            layer,
+            layer + 1,
+            layer + nx,
+            layer + nx + 1,
+        ];
+        // The squared offsets along each axis from the near (0) and far (1) node.
+        let squares = fraction.map(|f| [f * f, (1.0 - f) * (1.0 - f)]);
         let band = [-2.0 * self.half_diagonal, EXACT_BAND + self.half_diagonal];
+        let cube = &self.values[first..=first + steps[7]];
         let mut lower = f64::NEG_INFINITY;
         let mut upper = f64::INFINITY;
-        for corner in 0..8 {
-            let node = [corner & 1, (corner >> 1) & 1, corner >> 2];
-            let [i, j, k] = [0, 1, 2].map(|a| cell[a] + node[a]);
-            let slot = &self.values[i + nx * (j + ny * k)];
+        for (corner, &step) in steps.iter().enumerate() {
+            let [a, b, c] = [corner & 1, (corner >> 1) & 1, corner >> 2];
+            let slot = &cube[step];
             let mut bits = slot.load(Ordering::Relaxed);
             if bits == UNKNOWN {
-                let v = self.origin + Vector3::new(i as f64, j as f64, k as f64) * self.spacing;
-                bits = (exact(&v) as f32).to_bits();
+                let node = Vector3::new(
+                    (cell[0] + a) as f64,
+                    (cell[1] + b) as f64,
+                    (cell[2] + c) as f64,
+                );
+                bits = (exact(&(self.origin + node * self.spacing)) as f32).to_bits();
                 slot.store(bits, Ordering::Relaxed);
             }
             let g = f32::from_bits(bits) as f64;
-            let offset = Vector3::new(local.x - i as f64, local.y - j as f64, local.z - k as f64);
-            let reach = offset.norm() * self.spacing
+            let distance = (squares[0][a] + squares[1][b] + squares[2][c]).sqrt() * self.spacing;
+            let reach = distance
                 + if (band[0]..=band[1]).contains(&g) {
                     0.0
                 } else {
