@@ -1,6 +1,7 @@
 //! One IK fit (thumb + 2 fingers of the bundled Shadow hand, from a sampled start, against the
-//! bundled bottle) and one full `score` of the bundled pinch (contact detection from the
-//! geometry + Q over 12 task wrenches), per call. The baseline in the same run is the metric
+//! bundled bottle, in a workspace reused from fit to fit as a search chain's) and one full
+//! `score` of the bundled pinch (contact detection from the geometry + Q over 12 task
+//! wrenches), per call. The baseline in the same run is the metric
 //! alone on the same grasp's problem (contacts given), so the ratio shows what detection and
 //! assembly add.
 
@@ -12,7 +13,7 @@ use std::hint::black_box;
 use std::path::PathBuf;
 use tendongrasp::grasp::{detect_contacts, metric_problem, score, GraspFile, Scene};
 use tendongrasp::hand::HandState;
-use tendongrasp::ik::{fit, FitOptions, Obstacle, Target};
+use tendongrasp::ik::{fit, fit_in, FitOptions, FitWorkspace, Obstacle, Target};
 use tendongrasp::metric::{direction_solver, evaluate_quality, Backend};
 use tendongrasp::task::{Preset, Task};
 
@@ -133,12 +134,23 @@ fn fitting(c: &mut Criterion) {
         "IK: {met} of {} sampled starts meet the targets",
         starts.len()
     );
+    // A search chain's fits reuse one workspace.
+    let mut workspace = FitWorkspace::default();
     let mut k = 0;
     c.bench_function("grasp/shadow_ik_fit_thumb_and_2_fingers", |b| {
         b.iter(|| {
             k = (k + 1) % starts.len();
             let (base, q) = &starts[k];
-            black_box(fit(model, &targets, *base, q, Some(obstacle), &options).is_ok())
+            let fitted = fit_in(
+                &mut workspace,
+                model,
+                &targets,
+                *base,
+                q,
+                Some(obstacle),
+                &options,
+            );
+            black_box(fitted.is_ok())
         })
     });
     let _ = HandState::new(model);

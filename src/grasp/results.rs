@@ -1,13 +1,13 @@
 //! A scored grasp as JSON: the `scores` of a grasp file and the output of `score --json`.
 //!
 //! ```json
-//! { "quality": 5.45, "limiting_task": 0,
+//! { "quality": 5.08, "limiting_task": 0,
 //!   "actuators": ["rh_A_WRJ2_pos", "..."],
 //!   "passive": ["rh_FFJ1 <= rh_FFJ2"],
-//!   "directions": [ { "task": [0, 10, 0, 0, 0, 0], "alpha": 54.5, "ratio": 5.45, "status": "optimal",
-//!                     "contact_forces": [[-34.1, 27.3, 0], [34.1, 27.3, 0]], "torsional_moments": [0, 0],
-//!                     "activations": [0.69, "... one per actuator, in the hand file's order"],
-//!                     "passive_reactions": [ { "constraint": "rh_FFJ1 <= rh_FFJ2", "reaction": 0.36 } ] } ],
+//!   "directions": [ { "task": [0, 10, 0, 0, 0, 0], "alpha": 50.8, "ratio": 5.08, "status": "optimal",
+//!                     "contact_forces": [[-35.5, 28.4, 0], [35.5, 28.4, 0]], "torsional_moments": [0, 0],
+//!                     "activations": [0.74, "... one per actuator, in the hand file's order"],
+//!                     "passive_reactions": [ { "constraint": "rh_FFJ1 <= rh_FFJ2", "reaction": 0.18 } ] } ],
 //!   "contacts": [ { "body": "rh_ffdistal", "pad": "ff_distal_pad", "geom": 31, "point": [0.0325, 0.098, 0],
 //!                   "normal": [-1, 0, 0], "depth": 0.0 } ],
 //!   "penetration": 0.0 }

@@ -5,12 +5,10 @@
 //! its box whose descent direction `−g_i` points out of the box is held: an active set),
 //! projects the trial point onto the feasible set (`x' = P(x + δ)`, the problem's
 //! [`LeastSquares::project`]), evaluates the residuals and the Jacobian there together, and
-//! accepts the point when the cost `½‖r‖²` falls. The damping follows Nielsen (1999): with
-//! the gain ratio `ρ = (c − c′) / (−gᵀδ′ − ½ δ′ᵀ N δ′)` of the actual to the predicted
-//! decrease for the projected step `δ′ = x′ − x`, an accepted step sets
-//! `λ ← λ · max(⅓, 1 − (2ρ − 1)³)` and `ν ← 2`, a rejected one `λ ← λ ν`, `ν ← 2ν`. After
-//! [`MAX_REJECTIONS`] rejections in a row the iteration stops (a local minimum: no step of any
-//! length lowers the cost). `λ I` (rather than Marquardt's `λ diag(N)`) keeps variables that
+//! accepts the point when the cost `½‖r‖²` falls, dividing `λ` by 3; otherwise it multiplies
+//! `λ` by 4 and tries again. After [`MAX_REJECTIONS`] rejections in a row the iteration stops
+//! (a local minimum: no step of any length lowers the cost), and so it does on a plateau
+//! ([`PLATEAU_DECREASE`]). `λ I` (rather than Marquardt's `λ diag(N)`) keeps variables that
 //! no residual sees where they are, which suits a redundant hand.
 //!
 //! Every vector and matrix lives in [`LmBuffers`], sized once per problem and reused across
@@ -22,7 +20,7 @@ use argmin::core::{Error, IterState, Problem, Solver, TerminationReason, Termina
 use nalgebra::{DMatrix, DVector};
 
 /// Rejected steps in a row after which the iteration stops.
-pub const MAX_REJECTIONS: usize = 10;
+pub const MAX_REJECTIONS: usize = 12;
 
 /// The accepted steps over which a stall is judged ([`Plateau`]).
 pub const PLATEAU_WINDOW: usize = 10;
@@ -63,10 +61,9 @@ pub struct LmBuffers {
     /// `N = JᵀJ`, and the damped system of the free variables, factored in place.
     normal: DMatrix<f64>,
     factor: DMatrix<f64>,
-    /// `g = Jᵀ r`, the step, and `N δ` (also the free variables' step while it is solved).
+    /// `g = Jᵀ r`, and the free variables' step.
     gradient: DVector<f64>,
     step: DVector<f64>,
-    product: DVector<f64>,
     /// The variables' box.
     lower: DVector<f64>,
     upper: DVector<f64>,
@@ -97,7 +94,6 @@ impl LmBuffers {
             factor: DMatrix::zeros(n, n),
             gradient: DVector::zeros(n),
             step: DVector::zeros(n),
-            product: DVector::zeros(n),
             lower: DVector::zeros(n),
             upper: DVector::zeros(n),
             seen: Vec::with_capacity(n),
@@ -166,7 +162,6 @@ impl LmBuffers {
 #[derive(Debug, Clone)]
 pub struct LevenbergMarquardt {
     lambda: f64,
-    nu: f64,
     plateau: Plateau,
     stalled: bool,
     buffers: LmBuffers,
@@ -177,7 +172,6 @@ impl LevenbergMarquardt {
     pub fn new(buffers: LmBuffers) -> Self {
         LevenbergMarquardt {
             lambda: 1e-3,
-            nu: 2.0,
             plateau: Plateau::default(),
             stalled: false,
             buffers,
@@ -226,7 +220,8 @@ fn cholesky_solve(u: &mut [f64], n: usize, y: &mut [f64]) -> bool {
             column_c[i] = (column_c[i] - dot(&column_i[..i], &column_c[..i])) / column_i[i];
         }
         let pivot = column_c[c] - dot(&column_c[..c], &column_c[..c]);
-        if !(pivot > 0.0) {
+        // Not positive, or not a number.
+        if pivot.partial_cmp(&0.0) != Some(std::cmp::Ordering::Greater) {
             return false;
         }
         column_c[c] = pivot.sqrt();
@@ -321,7 +316,7 @@ impl<O: LeastSquares> Solver<O, LmState> for LevenbergMarquardt {
         let k = b.free.len();
         for _ in 0..MAX_REJECTIONS {
             let factor = &mut b.factor.as_mut_slice()[..k * k];
-            let step = &mut b.product.as_mut_slice()[..k];
+            let step = &mut b.step.as_mut_slice()[..k];
             for (column, &q) in b.free.iter().enumerate() {
                 for (row, &p) in b.free.iter().enumerate() {
                     factor[row + k * column] = b.normal[(p, q)];
@@ -330,8 +325,7 @@ impl<O: LeastSquares> Solver<O, LmState> for LevenbergMarquardt {
                 step[column] = -b.gradient[q];
             }
             if !cholesky_solve(factor, k, step) {
-                self.lambda *= self.nu;
-                self.nu *= 2.0;
+                self.lambda *= 4.0;
                 continue;
             }
             b.trial.copy_from(&b.x);
@@ -344,19 +338,7 @@ impl<O: LeastSquares> Solver<O, LmState> for LevenbergMarquardt {
                 Ok(cost(&b.r_trial))
             })?;
             if ct < c {
-                // The projected step and its predicted decrease −gᵀδ′ − ½ δ′ᵀ N δ′.
-                b.step.copy_from(&b.trial);
-                b.step -= &b.x;
-                b.normal.mul_to(&b.step, &mut b.product);
-                let predicted = -b.gradient.dot(&b.step) - 0.5 * b.step.dot(&b.product);
-                let rho = if predicted > 0.0 {
-                    (c - ct) / predicted
-                } else {
-                    1.0
-                };
-                self.lambda =
-                    (self.lambda * (1.0 / 3f64).max(1.0 - (2.0 * rho - 1.0).powi(3))).max(1e-12);
-                self.nu = 2.0;
+                self.lambda = (self.lambda / 3.0).max(1e-12);
                 std::mem::swap(&mut b.x, &mut b.trial);
                 std::mem::swap(&mut b.r, &mut b.r_trial);
                 std::mem::swap(&mut b.j, &mut b.j_trial);
@@ -364,8 +346,7 @@ impl<O: LeastSquares> Solver<O, LmState> for LevenbergMarquardt {
                 self.stalled = self.plateau.reached();
                 return Ok((state.cost(ct), None));
             }
-            self.lambda *= self.nu;
-            self.nu *= 2.0;
+            self.lambda *= 4.0;
         }
         self.stalled = true;
         Ok((state.cost(c), None))

@@ -192,6 +192,8 @@ impl<'a> FitProblem<'a> {
 
     /// Writes the starting point's variables into `x` (of [`FitProblem::variable_count`]).
     pub fn write_start(&self, x: &mut DVector<f64>) {
+        // The base's rotation vector is relative to the start's rotation: zero.
+        x.fill(0.0);
         let offset = if self.free_base {
             x.fixed_rows_mut::<3>(0)
                 .copy_from(&self.start_base.translation.vector);
