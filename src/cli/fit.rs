@@ -1,5 +1,6 @@
 //! `tendongrasp fit --hand H --object O --targets TARGETS.json --out G.json`.
 
+use super::packages::PackageArgs;
 use super::passive::PassiveArgs;
 use super::{flags, scale_warning, ScaleSetting};
 use anyhow::Context;
@@ -12,7 +13,7 @@ use tendongrasp::grasp::{
     contact_json, detect_contacts, pad_touches, Scene, SceneContact, TargetsFile, World,
     DEFAULT_CONTACT_TOLERANCE,
 };
-use tendongrasp::hand::load_hand;
+use tendongrasp::hand::load_hand_with;
 use tendongrasp::ik::{fit, Fit, IkError, Obstacle};
 use tendongrasp::numbers::Quantity;
 
@@ -45,6 +46,8 @@ pub struct FitArgs {
     json: bool,
     #[command(flatten)]
     passive: PassiveArgs,
+    #[command(flatten)]
+    packages: PackageArgs,
 }
 
 /// Each target's pad error as text lines.
@@ -129,7 +132,7 @@ pub fn run(args: FitArgs) -> anyhow::Result<()> {
         args.force,
     )?;
     let spec = TargetsFile::read(&args.targets)?;
-    let model = load_hand(&args.hand)?;
+    let model = load_hand_with(&args.hand, &args.packages.packages()?)?;
     let in_targets = |e: tendongrasp::grasp::GraspError| e.in_file(&args.targets);
     let object_pose = spec
         .object_pose

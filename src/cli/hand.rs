@@ -1,6 +1,7 @@
 //! `tendongrasp hand fk`.
 
 use super::doing::doing;
+use super::packages::PackageArgs;
 use super::reach::Reach;
 use anyhow::Context;
 use clap::{Args, Subcommand};
@@ -8,7 +9,7 @@ use nalgebra::UnitQuaternion;
 use serde_json::{json, Value};
 use std::collections::{BTreeMap, HashMap};
 use std::path::PathBuf;
-use tendongrasp::hand::{load_hand, ActuatorTarget, HandState, JointKind, PadSource};
+use tendongrasp::hand::{load_hand_with, ActuatorTarget, HandState, JointKind, PadSource};
 
 #[derive(Debug, Subcommand)]
 pub enum HandCommand {
@@ -25,6 +26,8 @@ pub struct InfoArgs {
     /// Print JSON instead of text.
     #[arg(long)]
     json: bool,
+    #[command(flatten)]
+    packages: PackageArgs,
 }
 
 #[derive(Debug, Args)]
@@ -38,6 +41,8 @@ pub struct FkArgs {
     /// Print JSON instead of a table.
     #[arg(long)]
     json: bool,
+    #[command(flatten)]
+    packages: PackageArgs,
 }
 
 pub fn run(command: HandCommand) -> anyhow::Result<()> {
@@ -55,7 +60,7 @@ fn wxyz(q: &UnitQuaternion<f64>) -> [f64; 4] {
 
 fn fk(args: FkArgs) -> anyhow::Result<()> {
     let _doing = doing(format!("loading the hand {}", args.file.display()));
-    let model = load_hand(&args.file)?;
+    let model = load_hand_with(&args.file, &args.packages.packages()?)?;
     let mut state = HandState::new(&model);
     if let Some(path) = &args.joints {
         let _doing = doing(format!("reading the joint values {}", path.display()));
@@ -164,7 +169,7 @@ fn digits_text(v: &Value) -> String {
 
 fn info(args: InfoArgs) -> anyhow::Result<()> {
     let _doing = doing(format!("loading the hand {}", args.file.display()));
-    let model = load_hand(&args.file)?;
+    let model = load_hand_with(&args.file, &args.packages.packages()?)?;
     let _doing = doing("computing what its actuators reach");
     let state = HandState::new(&model);
     let Reach {

@@ -6,6 +6,7 @@ mod flags;
 mod forces;
 mod hand;
 mod object;
+mod packages;
 mod passive;
 mod reach;
 mod score;

@@ -1,5 +1,6 @@
 //! `tendongrasp score --grasp G.json --task T.toml [--hand H] [--object O] [--json]`.
 
+use super::packages::PackageArgs;
 use super::passive::PassiveArgs;
 use super::solve::{describe, table};
 use super::{flags, scale_warning, ScaleSetting};
@@ -33,6 +34,8 @@ pub struct GraspInput {
     tolerance: f64,
     #[command(flatten)]
     passive: PassiveArgs,
+    #[command(flatten)]
+    packages: PackageArgs,
 }
 
 /// A grasp read by a command: the file, its scene, its contacts and the metric settings (the
@@ -50,7 +53,13 @@ impl GraspInput {
         let path = &self.grasp;
         flags::non_negative("--tolerance", self.tolerance, Quantity::Length)?;
         let grasp = GraspFile::read(path)?;
-        let scene = Scene::load(path, &grasp, self.hand.as_deref(), self.object.as_deref())?;
+        let scene = Scene::load_with(
+            path,
+            &grasp,
+            self.hand.as_deref(),
+            self.object.as_deref(),
+            &self.packages.packages()?,
+        )?;
         let contacts = match &grasp.contacts {
             Some(specs) => explicit_contacts(&scene, specs).map_err(|e| e.in_file(path))?,
             None => detect_contacts(&scene, self.tolerance),

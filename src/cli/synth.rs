@@ -1,5 +1,6 @@
 //! `tendongrasp synth`: grasp synthesis, the main job.
 
+use super::packages::PackageArgs;
 use super::passive::PassiveArgs;
 use super::solve::wrench;
 use super::{flags, scale_warning, ScaleSetting};
@@ -17,6 +18,7 @@ use tendongrasp::grasp::{
     relative_path, Evaluation, EvaluationSettings, MetricSettings, Rejection, Scene, World,
     DEFAULT_CONTACT_TOLERANCE,
 };
+use tendongrasp::hand::load_hand_with;
 use tendongrasp::numbers::{Quantity, MAX_LENGTH};
 use tendongrasp::search::{
     search, Diversity, Progress, SearchResult, SearchSettings, DEFAULT_PATIENCE, MAX_BUDGET,
@@ -93,6 +95,8 @@ pub struct SynthArgs {
     torsional_friction: f64,
     #[command(flatten)]
     passive: PassiveArgs,
+    #[command(flatten)]
+    packages: PackageArgs,
     /// Write the grasps here (the synthesis output JSON).
     #[arg(long)]
     out: Option<PathBuf>,
@@ -261,8 +265,9 @@ pub fn run(args: SynthArgs) -> anyhow::Result<()> {
         check_output(out, &inputs, args.force)?;
     }
     let task = Task::load(&args.task)?;
-    let world = Arc::new(World::from_files(
-        &hand,
+    let world = Arc::new(World::from_hand(
+        load_hand_with(&hand, &args.packages.packages()?)?,
+        hand.clone(),
         &object,
         args.object_scale,
         nalgebra::Isometry3::identity(),

@@ -4,7 +4,7 @@
 use super::file::{resolve, GraspFile};
 use super::world::World;
 use super::GraspError;
-use crate::hand::{HandError, HandState, JointKind};
+use crate::hand::{load_hand_with, HandError, HandState, JointKind, Packages};
 use nalgebra::{Isometry3, Vector3};
 use std::collections::BTreeMap;
 use std::path::Path;
@@ -27,11 +27,23 @@ pub struct Scene {
 
 impl Scene {
     /// The scene of a grasp file read from `grasp_path`; `hand` and `object` replace the file's.
+    /// A URDF hand's `package://` paths are resolved through `ROS_PACKAGE_PATH`.
     pub fn load(
         grasp_path: &Path,
         grasp: &GraspFile,
         hand: Option<&Path>,
         object: Option<&Path>,
+    ) -> Result<Scene, GraspError> {
+        Scene::load_with(grasp_path, grasp, hand, object, &Packages::from_env())
+    }
+
+    /// [`Scene::load`] with a URDF hand's `package://` paths resolved by `packages`.
+    pub fn load_with(
+        grasp_path: &Path,
+        grasp: &GraspFile,
+        hand: Option<&Path>,
+        object: Option<&Path>,
+        packages: &Packages,
     ) -> Result<Scene, GraspError> {
         let in_file = |e: GraspError| e.in_file(grasp_path);
         let named = |field: &str, value: &str| {
@@ -56,8 +68,9 @@ impl Scene {
             Some(o) => o.to_path_buf(),
             None => named("object", &grasp.object)?,
         };
-        let world = World::from_files(
-            &hand_path,
+        let world = World::from_hand(
+            load_hand_with(&hand_path, packages)?,
+            hand_path,
             &object_path,
             grasp.object_scale,
             grasp.object_pose.isometry("object_pose").map_err(in_file)?,

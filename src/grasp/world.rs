@@ -27,7 +27,8 @@ pub struct World {
     pub volume: Option<f64>,
     /// The object's frame → scene.
     pub object_pose: Isometry3<f64>,
-    /// Things the user should know about the files (an open mesh, a mesh in millimetres).
+    /// Things the user should know about the files (the hand loader's warnings, an open mesh,
+    /// a mesh in millimetres).
     pub warnings: Vec<String>,
 }
 
@@ -42,7 +43,9 @@ impl World {
         object_pose: Isometry3<f64>,
     ) -> Result<World, GraspError> {
         let (mesh, report) = repair(mesh);
-        let mut warnings = Vec::new();
+        // The hand loader's warnings (a skipped visual mesh, a joint no motor drives) concern
+        // every command that uses the hand.
+        let mut warnings = hand.warnings.clone();
         let (center_of_mass, volume) = if report.watertight() {
             let mass = MassProperties::with_density(&mesh, &report, 1.0)?;
             (mass.center_of_mass, Some(mass.volume))

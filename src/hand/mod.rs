@@ -15,6 +15,7 @@ pub mod digits;
 mod kinematics;
 mod mjcf;
 mod model;
+pub mod packages;
 mod pads;
 pub mod passive;
 mod urdf;
@@ -27,6 +28,7 @@ pub use model::{
     Actuator, ActuatorTarget, Body, FixedTendon, Geom, GeomShape, HandModel, Joint, JointKind,
     PathElement, Site, SpatialTendon,
 };
+pub use packages::Packages;
 pub use pads::{find_pads, Pad, PadSource};
 pub use passive::{Inequality, PassiveConstraints, PassiveSpec, Reaction};
 pub use urdf::MAX_URDF_DEPTH;
@@ -34,20 +36,27 @@ pub use xml::{MAX_ELEMENTS, MAX_INCLUDE_DEPTH, MAX_MJCF_BYTES};
 
 use std::path::Path;
 
-/// Loads a hand from MJCF or URDF, told apart by the file's root element (`<mujoco>` or
-/// `<robot>`), as MuJoCo does, whatever the file's extension. The file (and, for MJCF, the
-/// files it includes) may hold at most [`MAX_MJCF_BYTES`] of text.
-pub fn load_hand(path: &Path) -> Result<HandModel, HandError> {
-    let text = crate::format::read_text(path, MAX_MJCF_BYTES, "a hand file (MJCF or URDF)")?;
-    let root = roxmltree::Document::parse(&text)
+/// The two hand file formats, told apart by the root element as MuJoCo does.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum HandFormat {
+    /// MJCF (root `<mujoco>`).
+    Mjcf,
+    /// URDF (root `<robot>`).
+    Urdf,
+}
+
+/// The format of a hand file's text, by its root element (`<mujoco>` or `<robot>`), whatever
+/// the file's extension.
+fn format_of(path: &Path, text: &str) -> Result<HandFormat, HandError> {
+    let root = roxmltree::Document::parse(text)
         .map(|d| d.root_element().tag_name().name().to_string())
         .map_err(|e| HandError::Xml {
             path: path.display().to_string(),
             message: e.to_string(),
         })?;
     match root.as_str() {
-        "mujoco" => mjcf::from_text(path, &text),
-        "robot" => urdf::from_text(path, &text),
+        "mujoco" => Ok(HandFormat::Mjcf),
+        "robot" => Ok(HandFormat::Urdf),
         other => Err(HandError::Xml {
             path: path.display().to_string(),
             message: format!(
@@ -55,6 +64,31 @@ pub fn load_hand(path: &Path) -> Result<HandModel, HandError> {
                 other.chars().take(32).collect::<String>()
             ),
         }),
+    }
+}
+
+/// The format of the hand file at `path` (see [`load_hand`]).
+pub fn hand_format(path: &Path) -> Result<HandFormat, HandError> {
+    let text = crate::format::read_text(path, MAX_MJCF_BYTES, "a hand file (MJCF or URDF)")?;
+    format_of(path, &text)
+}
+
+/// Loads a hand from MJCF or URDF, told apart by the file's root element (`<mujoco>` or
+/// `<robot>`), as MuJoCo does, whatever the file's extension. The file (and, for MJCF, the
+/// files it includes) may hold at most [`MAX_MJCF_BYTES`] of text. A URDF's `package://` mesh
+/// paths are resolved through `ROS_PACKAGE_PATH` ([`Packages::from_env`]); see
+/// [`load_hand_with`] for more packages.
+pub fn load_hand(path: &Path) -> Result<HandModel, HandError> {
+    load_hand_with(path, &Packages::from_env())
+}
+
+/// Loads a hand as [`load_hand`] does, a URDF's `package://NAME/...` mesh paths resolved by
+/// `packages`.
+pub fn load_hand_with(path: &Path, packages: &Packages) -> Result<HandModel, HandError> {
+    let text = crate::format::read_text(path, MAX_MJCF_BYTES, "a hand file (MJCF or URDF)")?;
+    match format_of(path, &text)? {
+        HandFormat::Mjcf => mjcf::from_text(path, &text),
+        HandFormat::Urdf => urdf::from_text(path, &text, packages),
     }
 }
 

@@ -176,6 +176,9 @@ pub struct Actuator {
     /// A `<muscle>`'s peak active force F0 (its `force` attribute, N) when given: MuJoCo's
     /// muscle force lies in `[−F0, 0]` (it only pulls).
     pub muscle_force: Option<f64>,
+    /// Whether it is a position servo: a `<position>`, or a `<general>` with an affine bias
+    /// whose length term is negative (`biasprm[1] < 0`, force `kp (ctrl − gear·length)`).
+    pub position_servo: bool,
 }
 
 impl Actuator {

@@ -61,6 +61,16 @@ impl Builder<'_> {
                 .and_then(|f| check_positive(f, Quantity::Force).ok()),
             _ => None,
         };
+        let position_servo = match node.tag.as_str() {
+            "position" => true,
+            "general" => {
+                r.get("biastype") == Some("affine")
+                    && r.get("biasprm")
+                        .and_then(|p| p.split_whitespace().nth(1)?.parse::<f64>().ok())
+                        .is_some_and(|kp| kp < 0.0)
+            }
+            _ => false,
+        };
         self.names
             .actuators
             .add(node, self.model.actuators.len(), "actuator")?;
@@ -70,6 +80,7 @@ impl Builder<'_> {
             gear,
             force_range: if limited { range } else { None },
             muscle_force,
+            position_servo,
         });
         Ok(())
     }

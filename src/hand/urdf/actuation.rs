@@ -97,6 +97,7 @@ pub(super) fn add_motors(
             gear: 1.0,
             force_range: Some([-effort, effort]),
             muscle_force: None,
+            position_servo: false,
         });
     }
     Ok(())

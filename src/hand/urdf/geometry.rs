@@ -1,6 +1,13 @@
 //! A URDF link's collision and visual geometry, sizes and origins checked.
+//!
+//! Mesh files are relative to the URDF (`file://` allowed) or `package://NAME/PATH` in a ROS
+//! package ([`Packages`]). A visual mesh that cannot be used (missing, unreadable, a format
+//! such as COLLADA `.dae` that the mesh loader does not read) only shows the hand, so it is
+//! skipped with a warning naming it, as a viewer would; a collision mesh that cannot be used
+//! is an error, since the hand's contacts depend on it.
 
 use super::super::model::{Geom, GeomShape, HandModel};
+use super::super::packages::{Packages, PACKAGE_SCHEME};
 use super::super::HandError;
 use super::{pose, Locator};
 use crate::numbers::{check_all, check_positive, Quantity};
@@ -14,6 +21,7 @@ pub(super) fn add_geoms(
     link: &urdf_rs::Link,
     body: usize,
     path: &Path,
+    packages: &Packages,
     at: &Locator,
 ) -> Result<(), HandError> {
     let fail = |message: String| at.error("link", &link.name, message);
@@ -55,18 +63,22 @@ pub(super) fn add_geoms(
                 radius: size("sphere radius", *radius)?,
             },
             urdf_rs::Geometry::Mesh { filename, scale } => {
-                if filename.starts_with("package://") {
-                    return Err(fail(format!("mesh `{filename}`: package:// paths cannot be resolved here; give a path relative to the URDF")));
-                }
-                let file = path
-                    .parent()
-                    .unwrap_or(Path::new("."))
-                    .join(filename.trim_start_matches("file://"));
                 let s = scale.as_ref().map_or([1.0; 3], |v| **v);
                 check_all(&s, Quantity::Factor).map_err(|m| fail(format!("mesh scale: {m}")))?;
-                let loaded =
-                    crate::object::load_mesh_scaled(&file, s).map_err(|e| fail(e.to_string()))?;
-                GeomShape::Mesh(Arc::new(crate::object::repair(&loaded.mesh).0))
+                match mesh(filename, s, path, packages) {
+                    Ok(shape) => shape,
+                    Err(reason) if !collision => {
+                        model.warnings.push(format!(
+                            "{}: <link name=\"{}\">: visual mesh `{filename}` skipped: {reason}",
+                            at.place("link", &link.name),
+                            link.name
+                        ));
+                        continue;
+                    }
+                    Err(reason) => {
+                        return Err(fail(format!("collision mesh `{filename}`: {reason}")))
+                    }
+                }
             }
         };
         let (pos, quat) = pose(origin).map_err(|m| fail(format!("{what} {m}")))?;
@@ -82,4 +94,24 @@ pub(super) fn add_geoms(
         });
     }
     Ok(())
+}
+
+/// The mesh a URDF names (`filename` as written, `scale` per axis), repaired.
+fn mesh(
+    filename: &str,
+    scale: [f64; 3],
+    urdf: &Path,
+    packages: &Packages,
+) -> Result<GeomShape, String> {
+    let file = if filename.starts_with(PACKAGE_SCHEME) {
+        packages.resolve(filename)?
+    } else {
+        urdf.parent()
+            .unwrap_or(Path::new("."))
+            .join(filename.trim_start_matches("file://"))
+    };
+    let loaded = crate::object::load_mesh_scaled(&file, scale).map_err(|e| e.to_string())?;
+    Ok(GeomShape::Mesh(Arc::new(
+        crate::object::repair(&loaded.mesh).0,
+    )))
 }

@@ -21,6 +21,7 @@ mod geometry;
 mod outline;
 
 use super::model::{Body, HandModel, Joint, JointKind};
+use super::packages::Packages;
 use super::HandError;
 use crate::numbers::{check_all, check_range, Quantity};
 use nalgebra::{UnitQuaternion, Vector3};
@@ -67,8 +68,13 @@ pub(super) fn pose(o: &urdf_rs::Pose) -> Result<(Vector3<f64>, UnitQuaternion<f6
     ))
 }
 
-/// Reads a URDF's text (`path` names it and locates its mesh files).
-pub(super) fn from_text(path: &Path, text: &str) -> Result<HandModel, HandError> {
+/// Reads a URDF's text (`path` names it and locates its mesh files; `packages` resolves
+/// `package://` mesh paths).
+pub(super) fn from_text(
+    path: &Path,
+    text: &str,
+    packages: &Packages,
+) -> Result<HandModel, HandError> {
     let outline = Outline::read(path, text)?;
     let file = path.display().to_string();
     let robot = urdf_rs::read_from_string(text).map_err(|e| HandError::Xml {
@@ -177,7 +183,7 @@ pub(super) fn from_text(path: &Path, text: &str) -> Result<HandModel, HandError>
                 joint_of.insert(urdf.name.as_str(), index);
             }
         }
-        geometry::add_geoms(&mut model, &robot.links[link], id, path, &at)?;
+        geometry::add_geoms(&mut model, &robot.links[link], id, path, packages, &at)?;
         for &j in child_joints[link].iter().rev() {
             stack.push((links[robot.joints[j].child.link.as_str()], id));
         }
