@@ -1,6 +1,7 @@
 //! Command-line arguments and dispatch.
 
 mod doing;
+mod export;
 mod fit;
 mod flags;
 mod forces;
@@ -37,6 +38,8 @@ enum Command {
     Forces(forces::ForcesArgs),
     /// Fit the hand's pads to targets on an object (inverse kinematics) and write the grasp.
     Fit(fit::FitArgs),
+    /// Write a posed grasp for other tools: a MuJoCo scene that holds it.
+    Export(export::ExportArgs),
     /// Hand models: forward kinematics.
     #[command(subcommand)]
     Hand(hand::HandCommand),
@@ -55,6 +58,7 @@ pub fn run(cli: Cli) -> anyhow::Result<()> {
         Command::Object(command) => object::run(command),
         Command::Hand(command) => hand::run(command),
         Command::Fit(args) => fit::run(args),
+        Command::Export(args) => export::run(args),
         Command::Score(args) => score::run(args),
         Command::Forces(args) => forces::run(args),
     }

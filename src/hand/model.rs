@@ -266,6 +266,10 @@ pub struct HandModel {
     /// What the loader found questionable but not wrong (a URDF joint without an effort limit,
     /// which no motor drives), each naming the file and line.
     pub warnings: Vec<String>,
+    /// An MJCF file's `<compiler>` folders for asset files (`meshdir`, `texturedir`,
+    /// `assetdir`), each resolved against the hand file's folder, in file order: a scene that
+    /// includes the file from another folder restates them.
+    pub asset_dirs: Vec<(String, std::path::PathBuf)>,
 }
 
 impl HandModel {
@@ -293,6 +297,7 @@ impl HandModel {
             contact_exclusions: Vec::new(),
             colliders: Vec::new(),
             warnings: Vec::new(),
+            asset_dirs: Vec::new(),
         }
     }
 

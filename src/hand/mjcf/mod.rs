@@ -124,6 +124,15 @@ fn build(path: &Path, tree: &Tree) -> Result<HandModel, HandError> {
             compiler.meshdir = model_dir.join(d);
         }
     }
+    let asset_dirs = top
+        .iter()
+        .filter(|n| n.tag == "compiler")
+        .flat_map(|n| {
+            ["assetdir", "meshdir", "texturedir"]
+                .into_iter()
+                .filter_map(|a| Some((a.to_string(), model_dir.join(n.attribute(a)?))))
+        })
+        .collect();
     let mut builder = Builder {
         tree,
         compiler,
@@ -131,7 +140,10 @@ fn build(path: &Path, tree: &Tree) -> Result<HandModel, HandError> {
         meshes: HashMap::new(),
         geoms: vec![Vec::new()],
         names: ElementNames::default(),
-        model: HandModel::world_only(),
+        model: HandModel {
+            asset_dirs,
+            ..HandModel::world_only()
+        },
     };
     for node in top.iter().filter(|n| n.tag == "asset") {
         for mesh in tree.children(node).filter(|c| c.tag == "mesh") {
