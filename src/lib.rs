@@ -23,6 +23,7 @@
 //! assert_eq!(q.limiting_task, Some(0));
 //! ```
 
+pub mod dataset;
 pub mod export;
 pub mod format;
 pub mod grasp;

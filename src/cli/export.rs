@@ -10,8 +10,8 @@ use anyhow::Context;
 use clap::{ArgGroup, Args};
 use std::path::{Path, PathBuf};
 use tendongrasp::export::{
-    mjcf_scene, ObjectMass, SceneOptions, ServoGains, DEFAULT_DENSITY, DEFAULT_SERVO_KP,
-    DEFAULT_SERVO_KV, DEFAULT_SQUEEZE,
+    dexgraspbench_npy, mjcf_scene, ObjectMass, SceneOptions, ServoGains, DEFAULT_BENCH_SQUEEZE,
+    DEFAULT_DENSITY, DEFAULT_PREGRASP, DEFAULT_SERVO_KP, DEFAULT_SERVO_KV, DEFAULT_SQUEEZE,
 };
 use tendongrasp::format::{check_output, write_atomic};
 use tendongrasp::grasp::{
@@ -43,10 +43,18 @@ pub struct ExportArgs {
     /// Damping of the added servos (N·m·s/rad on hinges, N·s/m on slides).
     #[arg(long, default_value_t = DEFAULT_SERVO_KV)]
     servo_kv: f64,
-    /// How far (mm) the servo targets move each contact into the object (default 0: the
-    /// servos hold the grasp's pose, gripping with the contacts' own overlap).
-    #[arg(long, default_value_t = DEFAULT_SQUEEZE * 1e3)]
-    squeeze: f64,
+    /// Write DexGraspBench's input (.npy): obj_path, obj_scale, obj_pose, pregrasp_qpos,
+    /// grasp_qpos, squeeze_qpos.
+    #[arg(long, group = "outputs", value_name = "OUT.npy")]
+    dexgraspbench: Option<PathBuf>,
+    /// How far (mm) the squeeze moves each contact into the object: the MuJoCo scene's servo
+    /// targets (default 0: the servos hold the grasp's pose, gripping with the contacts' own
+    /// overlap) and DexGraspBench's squeeze_qpos (default 5).
+    #[arg(long)]
+    squeeze: Option<f64>,
+    /// How far (mm) DexGraspBench's pregrasp_qpos opens each contact away from the object.
+    #[arg(long, default_value_t = DEFAULT_PREGRASP * 1e3)]
+    pregrasp: f64,
     /// Contact detection tolerance (m), for a grasp file without explicit contacts.
     #[arg(long, default_value_t = DEFAULT_CONTACT_TOLERANCE)]
     tolerance: f64,
@@ -68,12 +76,15 @@ pub struct ExportArgs {
 enum Format {
     /// `--mjcf`: a MuJoCo scene.
     Mjcf,
+    /// `--dexgraspbench`: DexGraspBench's input.
+    DexGraspBench,
 }
 
 impl Format {
     fn flag(self) -> &'static str {
         match self {
             Format::Mjcf => "--mjcf",
+            Format::DexGraspBench => "--dexgraspbench",
         }
     }
 }
@@ -87,12 +98,18 @@ struct Output<'a> {
 impl ExportArgs {
     /// The requested outputs, in flag order.
     fn outputs(&self) -> Vec<Output<'_>> {
-        [(Format::Mjcf, &self.mjcf)]
-            .into_iter()
-            .filter_map(|(format, path)| path.as_deref().map(|path| Output { format, path }))
-            .collect()
+        [
+            (Format::Mjcf, &self.mjcf),
+            (Format::DexGraspBench, &self.dexgraspbench),
+        ]
+        .into_iter()
+        .filter_map(|(format, path)| path.as_deref().map(|path| Output { format, path }))
+        .collect()
     }
 }
+
+/// The longest squeeze or pregrasp opening (mm): far beyond a finger's reach.
+const MAX_SQUEEZE_MM: f64 = 1000.0;
 
 pub fn run(args: ExportArgs) -> anyhow::Result<()> {
     let gains = ServoGains {
@@ -107,13 +124,21 @@ pub fn run(args: ExportArgs) -> anyhow::Result<()> {
             Quantity::Factor,
         )?),
     };
-    let squeeze = flags::within(
-        "--squeeze",
-        args.squeeze,
-        0.0,
-        100.0,
-        "a depth in millimetres",
-    )? * 1e-3;
+    let millimetres = |flag: &str, value: f64| {
+        flags::within(
+            flag,
+            value,
+            0.0,
+            MAX_SQUEEZE_MM,
+            "a distance in millimetres",
+        )
+        .map(|v| v * 1e-3)
+    };
+    let squeeze = args
+        .squeeze
+        .map(|s| millimetres("--squeeze", s))
+        .transpose()?;
+    let pregrasp = millimetres("--pregrasp", args.pregrasp)?;
     flags::non_negative("--tolerance", args.tolerance, Quantity::Length)?;
     let grasp = GraspFile::read(&args.grasp)?;
     let scene = Scene::load_with(
@@ -163,7 +188,7 @@ pub fn run(args: ExportArgs) -> anyhow::Result<()> {
                     scene_file: output.path.to_path_buf(),
                     gains,
                     mass,
-                    squeeze,
+                    squeeze: squeeze.unwrap_or(DEFAULT_SQUEEZE),
                 };
                 let written = mjcf_scene(&scene, &contacts, &settings, &options)
                     .with_context(|| args.grasp.display().to_string())?;
@@ -187,8 +212,22 @@ pub fn run(args: ExportArgs) -> anyhow::Result<()> {
                     output.path.display(),
                     args.grasp.display(),
                     contacts.len(),
-                    args.squeeze,
+                    options.squeeze * 1e3,
                     written.object_mass
+                );
+            }
+            Format::DexGraspBench => {
+                let squeeze = squeeze.unwrap_or(DEFAULT_BENCH_SQUEEZE);
+                let bytes = dexgraspbench_npy(&scene, &contacts, pregrasp, squeeze)
+                    .with_context(|| args.grasp.display().to_string())?;
+                write_atomic(output.path, &bytes)?;
+                println!(
+                    "{}: DexGraspBench input of {}: pregrasp {} mm open, squeeze {} mm, from {} contacts",
+                    output.path.display(),
+                    args.grasp.display(),
+                    pregrasp * 1e3,
+                    squeeze * 1e3,
+                    contacts.len()
                 );
             }
         }

@@ -6,6 +6,7 @@ mod fit;
 mod flags;
 mod forces;
 mod hand;
+mod import;
 mod object;
 mod packages;
 mod passive;
@@ -38,8 +39,10 @@ enum Command {
     Forces(forces::ForcesArgs),
     /// Fit the hand's pads to targets on an object (inverse kinematics) and write the grasp.
     Fit(fit::FitArgs),
-    /// Write a posed grasp for other tools: a MuJoCo scene that holds it.
+    /// Write a posed grasp for other tools: a MuJoCo scene that holds it, DexGraspBench's input.
     Export(export::ExportArgs),
+    /// Read a dataset's grasps (DexGraspNet, BODex, DexGraspBench) into grasp files.
+    Import(import::ImportArgs),
     /// Hand models: forward kinematics.
     #[command(subcommand)]
     Hand(hand::HandCommand),
@@ -59,6 +62,7 @@ pub fn run(cli: Cli) -> anyhow::Result<()> {
         Command::Hand(command) => hand::run(command),
         Command::Fit(args) => fit::run(args),
         Command::Export(args) => export::run(args),
+        Command::Import(args) => import::run(args),
         Command::Score(args) => score::run(args),
         Command::Forces(args) => forces::run(args),
     }

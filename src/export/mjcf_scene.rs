@@ -21,7 +21,7 @@
 //! `kp (ctrl − q) − kv q̇`, with the gains stated in the file. The keyframe `grasp` holds the
 //! grasp's qpos (the hand's, then the object's position and quaternion) and every servo's
 //! target: the joint values `q + Δq` that move each contact `squeeze` metres along its normal
-//! into the object ([`super::squeeze_step`]; without a squeeze the servos only hold the pose,
+//! into the object ([`super::squeezed_qpos`]; without a squeeze the servos only hold the pose,
 //! and grip with whatever force the contacts' overlap makes), clipped to the joint's range, for
 //! an added servo; the actuator's length `gear · L` there (`L` the joint value, or `Σ cᵢ qᵢ` for a
 //! fixed tendon) for one of the file's; the file's other actuators get 0.
@@ -133,13 +133,8 @@ pub fn mjcf_scene(
     let hand = &world.hand;
     let qpos = &scene.state.qpos;
     let mut warnings = Vec::new();
-    let step = super::squeeze_step(scene, contacts, options.squeeze);
-    // The squeezed value of joint j.
-    let target = |j: usize| {
-        let joint = &hand.joints[j];
-        let q = qpos[joint.qpos_address] + step[joint.dof_address];
-        joint.range.map_or(q, |[lo, hi]| q.clamp(lo, hi))
-    };
+    let squeezed = super::squeezed_qpos(scene, contacts, options.squeeze);
+    let target = |j: usize| squeezed[hand.joints[j].qpos_address];
     let (overlap, pair) = scene
         .state
         .self_penetration(hand, &hand.self_collision_pairs());

@@ -1,14 +1,17 @@
-//! Grasps for other tools: a MuJoCo scene ready to simulate ([`mjcf_scene`]).
+//! Grasps for other tools: a MuJoCo scene ready to simulate ([`mjcf_scene`]) and the input of
+//! the DexGraspBench evaluator ([`dexgraspbench_npy`]).
 
+mod dexgraspbench;
 mod mjcf_scene;
 mod squeeze;
 mod xml;
 
+pub use dexgraspbench::{dexgraspbench_npy, DEFAULT_BENCH_SQUEEZE, DEFAULT_PREGRASP};
 pub use mjcf_scene::{
     mjcf_scene, MjcfScene, ObjectMass, SceneOptions, ServoGains, DEFAULT_DENSITY, DEFAULT_SERVO_KP,
     DEFAULT_SERVO_KV, DEFAULT_SQUEEZE, OBJECT_NAME,
 };
-pub use squeeze::{squeeze_step, SQUEEZE_DAMPING};
+pub use squeeze::{squeeze_step, squeezed_qpos, SQUEEZE_DAMPING};
 
 use thiserror::Error;
 

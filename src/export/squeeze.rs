@@ -5,6 +5,21 @@ use crate::grasp::{Scene, SceneContact};
 use crate::hand::JointKind;
 use nalgebra::{DMatrix, DVector};
 
+/// The hand's qpos with every hinge and slide moved by [`squeeze_step`] (`distance` m into the
+/// object, negative: away), each clipped to its joint's range.
+pub fn squeezed_qpos(scene: &Scene, contacts: &[SceneContact], distance: f64) -> Vec<f64> {
+    let hand = &scene.world.hand;
+    let step = squeeze_step(scene, contacts, distance);
+    let mut qpos = scene.state.qpos.clone();
+    for joint in &hand.joints {
+        if matches!(joint.kind, JointKind::Hinge | JointKind::Slide) {
+            let q = qpos[joint.qpos_address] + step[joint.dof_address];
+            qpos[joint.qpos_address] = joint.range.map_or(q, |[lo, hi]| q.clamp(lo, hi));
+        }
+    }
+    qpos
+}
+
 /// The damping λ (m) of the least-squares step: contacts the fingers cannot move along their
 /// normals (a singular Jacobian) get no huge joint step.
 pub const SQUEEZE_DAMPING: f64 = 1e-3;
