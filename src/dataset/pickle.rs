@@ -615,9 +615,11 @@ impl PyValue {
                             }
                         }
                     }
-                    _ => return Err(format!(
+                    _ => {
+                        return Err(format!(
                         "an object of class {module}.{name}, which the dataset formats do not hold"
-                    )),
+                    ))
+                    }
                 }
             }
         })
