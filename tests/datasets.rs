@@ -12,7 +12,7 @@ use std::path::{Path, PathBuf};
 use tendongrasp::dataset::npy::{npy_bytes, read_npy, read_npy_item};
 use tendongrasp::dataset::pickle::{ArrayData, NdArray, PyValue};
 use tendongrasp::dataset::shadow::{ShadowMapping, DEXGRASPNET_JOINTS};
-use tendongrasp::dataset::{bodex, dexgraspnet, pose_vector_joints};
+use tendongrasp::dataset::{bodex, dexgraspnet, pose_vector_joints, DatasetGrasp};
 use tendongrasp::grasp::GraspFile;
 use tendongrasp::hand::{load_hand, HandModel};
 
@@ -116,11 +116,7 @@ fn import(format: &str, file: &Path, hand: &Path, out: &Path) -> Value {
 }
 
 /// The imported grasps as (hand qpos vector, base pose, scale, object pose).
-fn imported(
-    doc: &Value,
-    out: &Path,
-    hand: &HandModel,
-) -> Vec<(Vec<f64>, Isometry3<f64>, f64, Isometry3<f64>)> {
+fn imported(doc: &Value, out: &Path, hand: &HandModel) -> Vec<Imported> {
     doc["grasps"]
         .as_array()
         .unwrap()
@@ -140,6 +136,26 @@ fn imported(
                 grasp.object_scale,
                 grasp.object_pose.isometry("object_pose").unwrap(),
             )
+        })
+        .collect()
+}
+
+/// An imported grasp: hand qpos vector, base pose, object scale, object pose.
+type Imported = (Vec<f64>, Isometry3<f64>, f64, Isometry3<f64>);
+
+/// The imported grasps as dataset grasps, to write again.
+fn as_dataset(grasps: &[Imported], hand: &HandModel) -> Vec<DatasetGrasp> {
+    grasps
+        .iter()
+        .map(|(qpos, base, scale, object)| DatasetGrasp {
+            base_pose: *base,
+            joints: hand
+                .joints
+                .iter()
+                .filter_map(|j| Some((j.name.clone()?, qpos[j.qpos_address])))
+                .collect(),
+            object_scale: *scale,
+            object_pose: *object,
         })
         .collect()
 }
@@ -205,7 +221,7 @@ fn dexgraspnet_round_trips_to_1e_12() {
         let again = write_file(
             &dir,
             &format!("again{h}.npy"),
-            dexgraspnet::write(&hand, &grasps).unwrap(),
+            dexgraspnet::write(&hand, &as_dataset(&grasps, &hand)).unwrap(),
         );
         let back = read_npy(&again).unwrap();
         let ArrayData::Objects(items) = back.data else {
@@ -285,12 +301,10 @@ fn bodex_round_trips_to_1e_12() {
         let grasps = imported(&import("bodex", &file, hand_path, &out), &out, &hand);
         assert_eq!(grasps.len(), 2);
         assert_eq!(grasps[0].2, 0.12);
-        let pairs: Vec<(Vec<f64>, Isometry3<f64>)> =
-            grasps.iter().map(|g| (g.0.clone(), g.1)).collect();
         let again = write_file(
             &dir,
             &format!("again{h}.npy"),
-            bodex::write(&hand, &pairs, grasps[0].2, &grasps[0].3).unwrap(),
+            bodex::write(&hand, &as_dataset(&grasps, &hand)).unwrap(),
         );
         let back = read_npy_item(&again).unwrap();
         let PyValue::Array(robot_pose) = back.get("robot_pose").unwrap() else {

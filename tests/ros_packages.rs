@@ -65,7 +65,7 @@ fn package_paths_resolve_by_flag_and_by_ros_package_path() {
     let hand = write_file(
         &dir,
         "finger.urdf",
-        &urdf("package://finger_description/meshes/finger.obj", &VISUALS),
+        urdf("package://finger_description/meshes/finger.obj", &VISUALS),
     );
     let hand = hand.to_str().unwrap();
     let flag = format!("finger_description={}", package.display());
@@ -105,7 +105,7 @@ fn unresolvable_collision_meshes_and_bad_flags_are_errors() {
     let unknown = write_file(
         &dir,
         "unknown.urdf",
-        &urdf("package://finger_description/meshes/finger.obj", &[]),
+        urdf("package://finger_description/meshes/finger.obj", &[]),
     );
     // Neither a flag nor ROS_PACKAGE_PATH names the package.
     fails(
@@ -123,7 +123,7 @@ fn unresolvable_collision_meshes_and_bad_flags_are_errors() {
         let hand = write_file(
             &dir,
             &format!("{mesh}.urdf"),
-            &urdf(&format!("package://finger_description/meshes/{mesh}"), &[]),
+            urdf(&format!("package://finger_description/meshes/{mesh}"), &[]),
         );
         fails(
             &["hand", "info", hand.to_str().unwrap(), "--package", &flag],

@@ -9,7 +9,6 @@
 use super::{array, field, key, npy, numbers, pose7, pose7_of, pose_vector_joints};
 use super::{DatasetError, DatasetGrasp};
 use crate::hand::HandModel;
-use nalgebra::Isometry3;
 use std::path::Path;
 
 /// The stage of BODex's stage axis that is the grasp.
@@ -84,18 +83,21 @@ pub fn read(path: &Path, hand: &HandModel) -> Result<Vec<DatasetGrasp>, DatasetE
         .collect()
 }
 
-/// The `.npy` bytes of `grasps` (hand qpos vectors and base poses) of one object in BODex's
-/// format, `robot_pose` `[grasps, 7 + n]`.
-pub fn write(
-    hand: &HandModel,
-    grasps: &[(Vec<f64>, Isometry3<f64>)],
-    object_scale: f64,
-    object_pose: &Isometry3<f64>,
-) -> Result<Vec<u8>, String> {
+/// The `.npy` bytes of `grasps` of `hand`, all of one object (the same scale and pose), in
+/// BODex's format, `robot_pose` `[grasps, 7 + n]`.
+pub fn write(hand: &HandModel, grasps: &[DatasetGrasp]) -> Result<Vec<u8>, String> {
     let names = pose_vector_joints(hand)?;
+    let first = grasps.first().ok_or("no grasps to write")?;
+    let (object_scale, object_pose) = (first.object_scale, &first.object_pose);
     let mut values = Vec::new();
-    for (qpos, base) in grasps {
-        values.extend(pose7_of(base));
+    for (k, grasp) in grasps.iter().enumerate() {
+        if grasp.object_scale != object_scale || grasp.object_pose != *object_pose {
+            return Err(format!(
+                "grasp {k} holds the object at another scale or pose than grasp 0: a BODex file is one object's"
+            ));
+        }
+        let qpos = grasp.qpos(hand).map_err(|e| format!("grasp {k}: {e}"))?;
+        values.extend(pose7_of(&grasp.base_pose));
         values.extend(
             names
                 .iter()

@@ -91,21 +91,20 @@ pub fn read(path: &Path, hand: &HandModel) -> Result<Vec<DatasetGrasp>, DatasetE
         .collect()
 }
 
-/// The `.npy` bytes of `grasps` (hand file qpos vectors, base poses, scales) in DexGraspNet's
-/// format; the object must sit at the origin, unrotated, as DexGraspNet places it.
-pub fn write(
-    hand: &HandModel,
-    grasps: &[(Vec<f64>, Isometry3<f64>, f64, Isometry3<f64>)],
-) -> Result<Vec<u8>, String> {
+/// The `.npy` bytes of `grasps` of `hand` in DexGraspNet's format; the object must sit at the
+/// origin, unrotated, as DexGraspNet places it.
+pub fn write(hand: &HandModel, grasps: &[DatasetGrasp]) -> Result<Vec<u8>, String> {
     let mapping = ShadowMapping::new(hand)?;
     let mut items = Vec::new();
-    for (k, (qpos, base, scale, object_pose)) in grasps.iter().enumerate() {
+    for (k, grasp) in grasps.iter().enumerate() {
+        let object_pose = &grasp.object_pose;
         if object_pose.translation.vector.norm() > 0.0 || object_pose.rotation.angle() > 0.0 {
             return Err(format!(
                 "grasp {k}: DexGraspNet's object sits at the origin, unrotated; this grasp's object_pose is not the identity"
             ));
         }
-        let (values, root) = mapping.from_hand(hand, qpos, *base);
+        let qpos = grasp.qpos(hand).map_err(|e| format!("grasp {k}: {e}"))?;
+        let (values, root) = mapping.from_hand(hand, &qpos, grasp.base_pose);
         let (rx, ry, rz) = root.rotation.euler_angles();
         let t = root.translation.vector;
         let mut q = Vec::new();
@@ -117,7 +116,7 @@ pub fn write(
         }
         items.push(PyValue::Dict(vec![
             (key("qpos"), PyValue::Dict(q)),
-            (key("scale"), PyValue::Float(*scale)),
+            (key("scale"), PyValue::Float(grasp.object_scale)),
         ]));
     }
     let n = items.len();

@@ -35,6 +35,19 @@ pub struct DatasetGrasp {
 }
 
 impl DatasetGrasp {
+    /// The hand's qpos of this grasp: its joint values, the others at their reference (an
+    /// error names a joint the hand does not have).
+    pub fn qpos(&self, hand: &HandModel) -> Result<Vec<f64>, String> {
+        let mut qpos = hand.reference_qpos();
+        for (name, &v) in &self.joints {
+            let j = hand
+                .joint(name)
+                .ok_or_else(|| format!("the hand has no joint `{name}`"))?;
+            qpos[hand.joints[j].qpos_address] = v;
+        }
+        Ok(qpos)
+    }
+
     /// The grasp file of this grasp for `hand` and `object`, its paths relative to `out`.
     pub fn grasp_file(&self, hand: &Path, object: &Path, out: &Path) -> GraspFile {
         GraspFile {

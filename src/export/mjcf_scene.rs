@@ -236,7 +236,7 @@ pub fn mjcf_scene(
         i[(1, 2)],
     ];
     let (condim, torsion) = match (settings.friction, settings.torsional_friction) {
-        (mu, _) if mu == 0.0 => (1, MUJOCO_DEFAULT_TORSION),
+        (0.0, _) => (1, MUJOCO_DEFAULT_TORSION),
         (_, gamma) if gamma > 0.0 => (4, gamma),
         _ => (3, MUJOCO_DEFAULT_TORSION),
     };
