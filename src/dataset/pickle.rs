@@ -913,7 +913,7 @@ mod tests {
         for cut in 0..good.len() {
             assert!(read(&good[..cut]).is_err(), "cut at {cut}");
         }
-        assert!(read(b"\x80\x02cos\nsystem\n(X\x02\x00\x00\x00lst R.")
+        assert!(read(b"\x80\x02cos\nsystem\n(X\x02\x00\x00\x00lstR.")
             .unwrap_err()
             .contains("os.system"));
         // A list that contains itself.
