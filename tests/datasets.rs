@@ -602,3 +602,61 @@ print(sorted(d), d['grasp_qpos'].dtype, d['grasp_qpos'].shape, type(d['obj_scale
         format!("['grasp_qpos', 'obj_path', 'obj_pose', 'obj_scale', 'pregrasp_qpos', 'squeeze_qpos'] float64 ({},) float (7,)", 7 + n)
     );
 }
+
+/// DexGraspNet's own kinematics (its model's tree, `tests/data/dexgraspnet_shadow_kinematics.xml`)
+/// against an imported grasp's on the bundled and Menagerie hands: the fingers' bodies land on
+/// DexGraspNet's, the first, middle and ring fingers exactly, the thumb within 0.5 mm and the
+/// little finger within 2 mm (the models place the thumb's base and the little finger's
+/// metacarpal slightly differently).
+#[test]
+fn imported_dexgraspnet_grasps_put_the_fingers_where_dexgraspnet_does() {
+    use tendongrasp::hand::HandState;
+    let dir = scratch_folder("dgn-kinematics");
+    let theirs =
+        load_hand(&project().join("tests/data/dexgraspnet_shadow_kinematics.xml")).unwrap();
+    for k in 0..3 {
+        let grasp = dexgraspnet_grasp(k);
+        let file = write_file(
+            &dir,
+            &format!("g{k}.npy"),
+            dexgraspnet_file(&[grasp.clone()], 1.0),
+        );
+        // DexGraspNet's palm pose, then its bodies' scene poses.
+        let value = |n: &str| grasp.iter().find(|(m, _)| m == n).unwrap().1;
+        let root = Isometry3::from_parts(
+            nalgebra::Translation3::new(value("WRJTx"), value("WRJTy"), value("WRJTz")),
+            tendongrasp::dataset::shadow::euler_xyz(value("WRJRx"), value("WRJRy"), value("WRJRz")),
+        );
+        let mut state = HandState::new(&theirs);
+        for (name, v) in &grasp {
+            if let Some(j) = theirs.joint(name) {
+                state.qpos[theirs.joints[j].qpos_address] = *v;
+            }
+        }
+        state.forward(&theirs);
+        for hand_path in hands() {
+            let hand = load_hand(&hand_path).unwrap();
+            let out = dir.join(format!("g{k}.json"));
+            let g = &imported(&import("dexgraspnet", &file, &hand_path, &out), &out, &hand)[0];
+            let mut ours = HandState::new(&hand);
+            ours.qpos.copy_from_slice(&g.0);
+            ours.forward(&hand);
+            for (body, tolerance) in [
+                ("ffmiddle", 1e-9),
+                ("ffdistal", 1e-9),
+                ("mfdistal", 1e-9),
+                ("rfdistal", 1e-9),
+                ("thmiddle", 5e-4),
+                ("thdistal", 5e-4),
+                ("lfdistal", 2e-3),
+            ] {
+                let b = theirs.body(body).unwrap();
+                let expected = root * nalgebra::Point3::from(state.body_pos[b]);
+                let ob = hand.body(&format!("rh_{body}")).unwrap();
+                let got = g.1 * nalgebra::Point3::from(ours.body_pos[ob]);
+                let d = (expected - got).norm();
+                assert!(d < tolerance, "{}: {body} {d} m off", hand_path.display());
+            }
+        }
+    }
+}
