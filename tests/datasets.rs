@@ -619,7 +619,7 @@ fn imported_dexgraspnet_grasps_put_the_fingers_where_dexgraspnet_does() {
         let file = write_file(
             &dir,
             &format!("g{k}.npy"),
-            dexgraspnet_file(&[grasp.clone()], 1.0),
+            dexgraspnet_file(std::slice::from_ref(&grasp), 1.0),
         );
         // DexGraspNet's palm pose, then its bodies' scene poses.
         let value = |n: &str| grasp.iter().find(|(m, _)| m == n).unwrap().1;
