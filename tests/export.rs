@@ -255,3 +255,34 @@ fn export_refuses_bad_outputs_and_inputs() {
     assert_eq!(out.status.code(), Some(2));
     assert!(!Path::new(out_arg).exists());
 }
+
+/// MyoHand (reference folder): muscles on spatial tendons get joint servos beside them, and the
+/// `<compiler>` folders of its included files are restated once each.
+#[test]
+fn myohand_scenes_load_with_its_asset_folders() {
+    let hand = project().join("../shared/reference/myo_sim/hand/myohand.xml");
+    if !hand.is_file() {
+        eprintln!("skipped: {} is absent", hand.display());
+        return;
+    }
+    let dir = scratch_folder("export-myohand");
+    let grasp = serde_json::json!({
+        "hand": hand.display().to_string(),
+        "object": project().join("objects/sphere.obj").display().to_string(),
+        "object_pose": { "position": [0.0, -0.3, 1.0], "quaternion": [1.0, 0.0, 0.0, 0.0] },
+        "joints": { "mcp2_flexion": 0.4 }
+    });
+    let grasp_path = write_file(&dir, "myohand.json", grasp.to_string());
+    let scene = dir.join("deeper").join("scene.xml");
+    std::fs::create_dir_all(scene.parent().unwrap()).unwrap();
+    export(&grasp_path, &scene, &["--force"]);
+    let text = std::fs::read_to_string(&scene).unwrap();
+    let compiler = text.lines().find(|l| l.contains("<compiler")).unwrap();
+    assert_eq!(compiler.matches("meshdir=").count(), 1, "{compiler}");
+    if !mujoco_available() {
+        return;
+    }
+    let m = mujoco_check(&scene);
+    assert_poses_match(&grasp_path, None, &m);
+    assert_eq!(m["finite"], true);
+}

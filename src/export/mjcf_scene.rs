@@ -269,8 +269,13 @@ pub fn mjcf_scene(
     // The hand file's asset folders, restated relative to the scene (MuJoCo resolves them
     // against the main file's folder).
     if !hand.asset_dirs.is_empty() {
-        let dirs: Vec<String> = hand
-            .asset_dirs
+        // A later `<compiler>` overrides an earlier one's setting, as in MuJoCo.
+        let mut settings: Vec<(&str, &std::path::Path)> = Vec::new();
+        for (a, d) in &hand.asset_dirs {
+            settings.retain(|(b, _)| b != a);
+            settings.push((a, d));
+        }
+        let dirs: Vec<String> = settings
             .iter()
             .map(|(a, d)| {
                 let mut relative = crate::grasp::relative_path(&d.join("."), &options.scene_file);
