@@ -176,6 +176,9 @@ pub struct Actuator {
     /// A `<muscle>`'s peak active force F0 (its `force` attribute, N) when given: MuJoCo's
     /// muscle force lies in `[−F0, 0]` (it only pulls).
     pub muscle_force: Option<f64>,
+    /// Whether it is a position servo: a `<position>`, or a `<general>` with an affine bias
+    /// whose length term is negative (`biasprm[1] < 0`, force `kp (ctrl − gear·length)`).
+    pub position_servo: bool,
 }
 
 impl Actuator {
@@ -263,6 +266,10 @@ pub struct HandModel {
     /// What the loader found questionable but not wrong (a URDF joint without an effort limit,
     /// which no motor drives), each naming the file and line.
     pub warnings: Vec<String>,
+    /// An MJCF file's `<compiler>` folders for asset files (`meshdir`, `texturedir`,
+    /// `assetdir`), each resolved against the hand file's folder, in file order: a scene that
+    /// includes the file from another folder restates them.
+    pub asset_dirs: Vec<(String, std::path::PathBuf)>,
 }
 
 impl HandModel {
@@ -290,6 +297,7 @@ impl HandModel {
             contact_exclusions: Vec::new(),
             colliders: Vec::new(),
             warnings: Vec::new(),
+            asset_dirs: Vec::new(),
         }
     }
 
