@@ -8,6 +8,7 @@ mod hand;
 mod object;
 mod passive;
 mod reach;
+mod render;
 mod score;
 mod solve;
 pub mod synth;
@@ -36,6 +37,9 @@ enum Command {
     Forces(forces::ForcesArgs),
     /// Fit the hand's pads to targets on an object (inverse kinematics) and write the grasp.
     Fit(fit::FitArgs),
+    /// A picture of a posed grasp: the object and the hand's collision geometry, shaded by
+    /// depth, contacts marked, optionally the contact forces (PNG or SVG).
+    Render(render::RenderArgs),
     /// Hand models: forward kinematics.
     #[command(subcommand)]
     Hand(hand::HandCommand),
@@ -56,6 +60,7 @@ pub fn run(cli: Cli) -> anyhow::Result<()> {
         Command::Fit(args) => fit::run(args),
         Command::Score(args) => score::run(args),
         Command::Forces(args) => forces::run(args),
+        Command::Render(args) => render::run(args),
     }
 }
 

@@ -92,6 +92,28 @@ pub struct ScoreArgs {
     json: bool,
 }
 
+/// The task of a command on a grasp: `--task` (a TOML file or a preset) when given, else the
+/// grasp file's `task` (a path relative to the grasp file, or a preset).
+pub fn grasp_task(flag: Option<&str>, grasp: &GraspFile, path: &Path) -> anyhow::Result<Task> {
+    match (flag, &grasp.task) {
+        (Some(t), _) => Ok(Task::load(t)?),
+        (None, Some(t)) => {
+            let resolved = resolve(path, t);
+            let spec = if resolved.is_file() {
+                resolved.display().to_string()
+            } else {
+                t.clone()
+            };
+            Task::load(&spec)
+                .with_context(|| format!("{}: task (relative to the grasp file)", path.display()))
+        }
+        (None, None) => anyhow::bail!(
+            "{}: no task: pass --task FILE.toml or a preset, or set `task` in the grasp file",
+            path.display()
+        ),
+    }
+}
+
 pub fn run(args: ScoreArgs) -> anyhow::Result<()> {
     let LoadedGrasp {
         grasp,
@@ -100,26 +122,7 @@ pub fn run(args: ScoreArgs) -> anyhow::Result<()> {
         settings,
     } = args.input.load()?;
     let path = &args.input.grasp;
-    let task_spec = match (&args.task, &grasp.task) {
-        (Some(t), _) => t.clone(),
-        (None, Some(t)) => {
-            let resolved = resolve(path, t);
-            if resolved.is_file() {
-                resolved.display().to_string()
-            } else {
-                t.clone()
-            }
-        }
-        (None, None) => anyhow::bail!(
-            "{}: no task: pass --task FILE.toml or a preset, or set `task` in the grasp file",
-            path.display()
-        ),
-    };
-    let task = match (&args.task, &grasp.task) {
-        (None, Some(_)) => Task::load(&task_spec)
-            .with_context(|| format!("{}: task (relative to the grasp file)", path.display()))?,
-        _ => Task::load(&task_spec)?,
-    };
+    let task = grasp_task(args.task.as_deref(), &grasp, path)?;
     let context = || path.display().to_string();
     let result = score(&scene, contacts, &settings, &task).with_context(context)?;
     let explanation = match result.quality.limiting_task {

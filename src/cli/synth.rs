@@ -1,6 +1,7 @@
 //! `tendongrasp synth`: grasp synthesis, the main job.
 
 use super::passive::PassiveArgs;
+use super::render;
 use super::solve::wrench;
 use super::{flags, scale_warning, ScaleSetting};
 use anyhow::Context;
@@ -96,7 +97,11 @@ pub struct SynthArgs {
     /// Write the grasps here (the synthesis output JSON).
     #[arg(long)]
     out: Option<PathBuf>,
-    /// Overwrite `--out` if it exists.
+    /// Write a picture of each grasp (`grasp-01.png`, ...) and a contact sheet (`top.png`)
+    /// into this folder (made if missing).
+    #[arg(long)]
+    render: Option<PathBuf>,
+    /// Overwrite `--out` and the pictures of `--render` if they exist.
     #[arg(long)]
     force: bool,
     /// No progress bar.
@@ -253,12 +258,15 @@ pub fn run(args: SynthArgs) -> anyhow::Result<()> {
         .clone()
         .unwrap_or_else(|| bundled("objects/bottle.obj"));
     let task_path = Path::new(&args.task);
+    let mut inputs: Vec<(&str, &Path)> = vec![("--hand", &hand), ("--object", &object)];
+    if task_path.is_file() {
+        inputs.push(("--task", task_path));
+    }
     if let Some(out) = &args.out {
-        let mut inputs: Vec<(&str, &Path)> = vec![("--hand", &hand), ("--object", &object)];
-        if task_path.is_file() {
-            inputs.push(("--task", task_path));
-        }
         check_output(out, &inputs, args.force)?;
+    }
+    if let Some(dir) = &args.render {
+        render::check_synthesis_pictures(dir, args.top, &inputs, args.force)?;
     }
     let task = Task::load(&args.task)?;
     let world = Arc::new(World::from_files(
@@ -335,6 +343,18 @@ pub fn run(args: SynthArgs) -> anyhow::Result<()> {
     }
     print!("{}", table(&result, &world));
     println!("{stats}");
+    if let Some(dir) = &args.render {
+        let title = format!(
+            "{} on {}, task {}, seed {}",
+            render::stem(&hand),
+            render::stem(&object),
+            args.task,
+            args.seed
+        );
+        let written =
+            render::write_synthesis_pictures(dir, &result, &world, &metric, &title, args.top)?;
+        eprintln!("wrote {} pictures to {}", written.len(), dir.display());
+    }
     if let Some(out) = &args.out {
         let task_field = if task_path.is_file() {
             relative_path(task_path, out)

@@ -10,6 +10,7 @@
 //! [`sample_even`]) proposes contact locations; [`MassProperties`] gives the centre of mass (the
 //! metric's default wrench origin) and the mass (for the weight-support task).
 
+mod collider_surface;
 mod error;
 mod grid;
 mod load;
@@ -21,6 +22,7 @@ mod repair;
 mod sample;
 pub mod shapes;
 
+pub use collider_surface::{POLE_SEGMENTS, ROUND_SEGMENTS};
 pub use error::ObjectError;
 pub use grid::{DistanceGrid, EXACT_BAND};
 pub use load::{

@@ -1,5 +1,7 @@
 //! A grouped bar chart as a self-contained SVG document.
 
+use super::svg::escape;
+
 /// One series of bars: a name (for the legend), a fill colour and one value per category
 /// (`None`: no bar, marked "n/a").
 #[derive(Debug, Clone, PartialEq)]
@@ -10,13 +12,6 @@ pub struct BarSeries {
     pub colour: String,
     /// One value per category.
     pub values: Vec<Option<f64>>,
-}
-
-fn escape(text: &str) -> String {
-    text.replace('&', "&amp;")
-        .replace('<', "&lt;")
-        .replace('>', "&gt;")
-        .replace('"', "&quot;")
 }
 
 /// A "nice" axis maximum ≥ `v`: 1, 2 or 5 times a power of ten.
