@@ -12,7 +12,7 @@ use tendongrasp::grasp::{
 };
 use tendongrasp::metric::Quality;
 use tendongrasp::numbers::Quantity;
-use tendongrasp::report::{bar_chart_svg, BarSeries};
+use tendongrasp::report::{bar_chart_svg, BarSeries, ChartTitles};
 
 #[derive(Debug, Args)]
 pub struct ForcesArgs {
@@ -108,9 +108,18 @@ pub fn run(args: ForcesArgs) -> anyhow::Result<()> {
             .file_stem()
             .map(|s| s.to_string_lossy().to_string())
             .unwrap_or_default();
+        let title = format!(
+            "Extreme forces of {name} along the object's axes\npose {}, {} contacts, μ = {}, object frame",
+            path.display(),
+            scored.contacts.len(),
+            settings.friction
+        );
         let svg = bar_chart_svg(
-            &format!("Extreme forces of {}", path.display()),
-            "force (N)",
+            ChartTitles {
+                title: &title,
+                x_axis: "direction of the force on the object (object frame)",
+                y_axis: "largest force (N)",
+            },
             &labels,
             &[
                 BarSeries {

@@ -27,16 +27,30 @@ fn nice_ceiling(v: f64) -> f64 {
         .unwrap_or(10.0 * p)
 }
 
-/// Bars grouped by category, values from 0 up, with a labelled y axis (`unit`), a legend and
-/// each bar's value printed above it.
-pub fn bar_chart_svg(
-    title: &str,
-    unit: &str,
-    categories: &[String],
-    series: &[BarSeries],
-) -> String {
-    let (width, height) = (720.0, 420.0);
-    let (left, right, top, bottom) = (70.0, 20.0, 50.0, 60.0);
+/// The titles of a chart: the title (one line per `\n`, the first larger) and the axes'.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct ChartTitles<'a> {
+    /// What the chart shows.
+    pub title: &'a str,
+    /// What the categories along the x axis are.
+    pub x_axis: &'a str,
+    /// What the values along the y axis are, with their unit.
+    pub y_axis: &'a str,
+}
+
+/// Decimals that show a tick step (1, 2 or 5 × 10^k): `max(0, −k)`.
+fn tick_decimals(step: f64) -> usize {
+    (-(step.log10().floor())).max(0.0) as usize
+}
+
+/// Bars grouped by category, values from 0 up to a "nice" maximum in five ticks, all ticks
+/// printed with the decimals of the tick step and each bar's value with one more; the
+/// titles, a legend, and "n/a" where a value is missing.
+pub fn bar_chart_svg(titles: ChartTitles, categories: &[String], series: &[BarSeries]) -> String {
+    let lines: Vec<&str> = titles.title.lines().collect();
+    let (width, height) = (720.0, 440.0);
+    let top = 34.0 + 18.0 * lines.len().saturating_sub(1) as f64 + 16.0;
+    let (left, right, bottom) = (70.0, 20.0, 80.0);
     let plot_w = width - left - right;
     let plot_h = height - top - bottom;
     let max = series
@@ -44,28 +58,38 @@ pub fn bar_chart_svg(
         .flat_map(|s| s.values.iter().flatten())
         .fold(0.0f64, |m, v| m.max(*v));
     let top_value = nice_ceiling(max);
+    let decimals = tick_decimals(top_value / 5.0);
     let y = |v: f64| top + plot_h * (1.0 - v.max(0.0) / top_value);
     let mut svg = format!(
-        "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"{width}\" height=\"{height}\" viewBox=\"0 0 {width} {height}\" font-family=\"sans-serif\" font-size=\"12\">\n<rect width=\"100%\" height=\"100%\" fill=\"white\"/>\n<text x=\"{}\" y=\"24\" text-anchor=\"middle\" font-size=\"15\">{}</text>\n",
-        width / 2.0,
-        escape(title)
+        "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"{width}\" height=\"{height}\" viewBox=\"0 0 {width} {height}\" font-family=\"sans-serif\" font-size=\"12\">\n<rect width=\"100%\" height=\"100%\" fill=\"white\"/>\n"
     );
+    for (k, line) in lines.iter().enumerate() {
+        svg += &format!(
+            "<text x=\"{}\" y=\"{}\" text-anchor=\"middle\" font-size=\"{}\">{}</text>\n",
+            width / 2.0,
+            24.0 + 18.0 * k as f64,
+            if k == 0 { 15 } else { 12 },
+            escape(line)
+        );
+    }
     for k in 0..=5 {
         let v = top_value * k as f64 / 5.0;
         svg += &format!(
-            "<line x1=\"{left}\" x2=\"{}\" y1=\"{y:.1}\" y2=\"{y:.1}\" stroke=\"#ddd\"/>\n<text x=\"{}\" y=\"{:.1}\" text-anchor=\"end\">{}</text>\n",
+            "<line x1=\"{left}\" x2=\"{}\" y1=\"{y:.1}\" y2=\"{y:.1}\" stroke=\"#ddd\"/>\n<text x=\"{}\" y=\"{:.1}\" text-anchor=\"end\">{v:.decimals$}</text>\n",
             left + plot_w,
             left - 6.0,
             y(v) + 4.0,
-            format_value(v),
             y = y(v)
         );
     }
     svg += &format!(
-        "<text x=\"18\" y=\"{:.1}\" transform=\"rotate(-90 18 {:.1})\" text-anchor=\"middle\">{}</text>\n",
+        "<text x=\"18\" y=\"{:.1}\" transform=\"rotate(-90 18 {:.1})\" text-anchor=\"middle\">{}</text>\n<text x=\"{:.1}\" y=\"{:.1}\" text-anchor=\"middle\">{}</text>\n",
         top + plot_h / 2.0,
         top + plot_h / 2.0,
-        escape(unit)
+        escape(titles.y_axis),
+        left + plot_w / 2.0,
+        top + plot_h + 38.0,
+        escape(titles.x_axis)
     );
     let group = plot_w / categories.len().max(1) as f64;
     let bar = group * 0.8 / series.len().max(1) as f64;
@@ -76,14 +100,14 @@ pub fn bar_chart_svg(
             match ser.values.get(c).copied().flatten() {
                 Some(v) => {
                     svg += &format!(
-                        "<rect x=\"{x:.1}\" y=\"{:.1}\" width=\"{:.1}\" height=\"{:.1}\" fill=\"{}\"/>\n<text x=\"{:.1}\" y=\"{:.1}\" text-anchor=\"middle\" font-size=\"10\">{}</text>\n",
+                        "<rect x=\"{x:.1}\" y=\"{:.1}\" width=\"{:.1}\" height=\"{:.1}\" fill=\"{}\"/>\n<text x=\"{:.1}\" y=\"{:.1}\" text-anchor=\"middle\" font-size=\"10\">{v:.value_decimals$}</text>\n",
                         y(v),
                         bar * 0.95,
                         (top + plot_h - y(v)).max(0.0),
                         escape(&ser.colour),
                         x + bar * 0.475,
                         y(v) - 3.0,
-                        format_value(v)
+                        value_decimals = decimals + 1
                     );
                 }
                 None => {
@@ -123,12 +147,41 @@ pub fn bar_chart_svg(
     svg + "</svg>\n"
 }
 
-fn format_value(v: f64) -> String {
-    if v >= 100.0 {
-        format!("{v:.0}")
-    } else if v >= 10.0 {
-        format!("{v:.1}")
-    } else {
-        format!("{v:.2}")
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn ticks_share_the_decimals_of_their_step() {
+        assert_eq!(tick_decimals(10.0), 0);
+        assert_eq!(tick_decimals(2.0), 0);
+        assert_eq!(tick_decimals(0.5), 1);
+        assert_eq!(tick_decimals(0.02), 2);
+        let svg = bar_chart_svg(
+            ChartTitles {
+                title: "T\nsub",
+                x_axis: "x",
+                y_axis: "y (N)",
+            },
+            &["a".to_string(), "b".to_string()],
+            &[BarSeries {
+                name: "s".into(),
+                colour: "#000".into(),
+                values: vec![Some(7.26), None],
+            }],
+        );
+        let doc = roxmltree::Document::parse(&svg).unwrap();
+        let texts: Vec<&str> = doc
+            .descendants()
+            .filter(|n| n.has_tag_name("text"))
+            .filter_map(|n| n.text())
+            .collect();
+        // Ticks 0, 2, ..., 10 with no decimals; the bar's value with one.
+        for tick in ["0", "2", "4", "6", "8", "10"] {
+            assert!(texts.contains(&tick), "{tick}: {texts:?}");
+        }
+        for text in ["7.3", "n/a", "T", "sub", "x", "y (N)"] {
+            assert!(texts.contains(&text), "{text}: {texts:?}");
+        }
     }
 }

@@ -15,7 +15,7 @@ mod raster;
 mod sheet;
 mod svg;
 
-pub use bars::{bar_chart_svg, BarSeries};
+pub use bars::{bar_chart_svg, BarSeries, ChartTitles};
 pub use camera::{Camera, View};
 pub use gltf::{glb_bytes, GltfError, CONTACT_SPHERE};
 pub use grasp_view::{
