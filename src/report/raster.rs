@@ -263,8 +263,8 @@ pub fn rasterise(picture: &Picture) -> RgbImage {
             for sy in 0..s {
                 for sx in 0..s {
                     let c = samples.value[(y * s + sy) * width + x * s + sx];
-                    for k in 0..3 {
-                        sum[k] += u32::from(c.0[k]);
+                    for (total, channel) in sum.iter_mut().zip(c.0) {
+                        *total += u32::from(channel);
                     }
                 }
             }
