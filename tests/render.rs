@@ -383,6 +383,10 @@ fn bad_render_input_is_a_clear_error_and_writes_nothing() {
             ],
             vec!["no_such_task"],
         ),
+        (
+            vec!["--grasp", PINCH, "--out", o, "--task", "support"],
+            vec!["--forces"],
+        ),
     ];
     for (args, words) in cases {
         let mut all = vec!["render"];

@@ -115,7 +115,7 @@ pub struct RenderArgs {
     forces: bool,
     /// The task for --forces: a TOML file or a preset (support, push_down, axes, sphere);
     /// default: the grasp file's `task`.
-    #[arg(long)]
+    #[arg(long, requires = "forces")]
     task: Option<String>,
     /// Overwrite --out if it exists.
     #[arg(long)]
