@@ -8,6 +8,24 @@ use super::grasp_view::{
 use super::picture::{Anchor, Colour, Overlay, Picture, Rect, TextSize};
 use super::posed::PosedGrasp;
 
+/// The thin lines between the cells of a sheet.
+const RULE: Colour = Colour([200, 200, 200]);
+
+/// Outlines `cell` with a 1-pixel rule (cells that share an edge share the rule).
+fn rule(picture: &mut Picture, cell: Rect) {
+    let (x0, y0) = (cell.x.round(), cell.y.round());
+    let (x1, y1) = (
+        (cell.x + cell.width).round(),
+        (cell.y + cell.height).round(),
+    );
+    picture.overlays.push(Overlay::Line {
+        points: vec![[x0, y0], [x1, y0], [x1, y1], [x0, y1]],
+        width: 1.0,
+        colour: RULE,
+        closed: true,
+    });
+}
+
 /// Height of a band that holds one line of text of `size` (pixels).
 fn band(size: TextSize) -> f64 {
     f64::from(size.cell().1) + 8.0
@@ -110,8 +128,8 @@ fn draw_legend(picture: &mut Picture, rows: &[Vec<(Colour, String)>], at: [f64; 
 }
 
 /// A picture of `grasp` of `width` × `height` pixels: `title` on the top line, the `views`
-/// in a grid (one view fills the picture, four make a 2 × 2 sheet), each captioned with its
-/// name and direction, and a colour key on the bottom lines. With `forces`, the contact
+/// in a grid (one view fills the picture, four make a 2 × 2 sheet, ruled apart), each
+/// captioned with its name and direction, and a colour key on the bottom lines. With `forces`, the contact
 /// forces of the grasp (if it has them) are drawn in each view and named in the key.
 pub fn grasp_picture(
     grasp: &PosedGrasp,
@@ -142,6 +160,9 @@ pub fn grasp_picture(
     let caption = band(TextSize::Small);
     for (view, cell) in views.iter().zip(grid(page.inset(top, bottom), views.len())) {
         draw_view(&mut picture, grasp, *view, cell.inset(0.0, caption), forces);
+        if views.len() > 1 {
+            rule(&mut picture, cell);
+        }
         picture.text(
             &format!("{} ({})", view.name(), view.direction()),
             [
@@ -164,8 +185,8 @@ pub fn grasp_picture(
 }
 
 /// A contact sheet: `title` on the top line, then each grasp in the `view` in a cell of
-/// `cell` pixels (width, height), `columns` to a row, with its caption (such as its rank and
-/// Q) under it.
+/// `cell` pixels (width, height), `columns` to a row, ruled apart, with its caption (such as
+/// its rank and Q) under it.
 pub fn contact_sheet(
     grasps: &[(PosedGrasp, String)],
     view: View,
@@ -197,6 +218,7 @@ pub fn contact_sheet(
             height: h,
         };
         draw_view(&mut picture, grasp, view, area.inset(0.0, caption), false);
+        rule(&mut picture, area);
         picture.text(
             text,
             [area.x + w / 2.0, area.y + h - caption + 2.0],
