@@ -1,4 +1,5 @@
-//! `tendongrasp export --grasp G.json --mjcf scene.xml`: a posed grasp written for other tools.
+//! `tendongrasp export --grasp G.json --mjcf scene.xml | --dexgraspbench OUT.npy | --gltf G.glb`:
+//! a posed grasp written for other tools.
 //!
 //! The grasp is loaded once; each output flag names a file written by its own writer, all of
 //! them checked before any is written (none over an input or over each other, none over an
@@ -47,6 +48,10 @@ pub struct ExportArgs {
     /// grasp_qpos, squeeze_qpos.
     #[arg(long, group = "outputs", value_name = "OUT.npy")]
     dexgraspbench: Option<PathBuf>,
+    /// Write the hand's collision geometry, the object and the contacts (small spheres) as
+    /// one binary glTF 2.0 file (.glb).
+    #[arg(long, group = "outputs", value_name = "GRASP.glb")]
+    gltf: Option<PathBuf>,
     /// How far (mm) the squeeze moves each contact into the object: the MuJoCo scene's servo
     /// targets (default 0: the servos hold the grasp's pose, gripping with the contacts' own
     /// overlap) and DexGraspBench's squeeze_qpos (default 5).
@@ -78,6 +83,8 @@ enum Format {
     Mjcf,
     /// `--dexgraspbench`: DexGraspBench's input.
     DexGraspBench,
+    /// `--gltf`: a binary glTF scene.
+    Gltf,
 }
 
 impl Format {
@@ -85,6 +92,7 @@ impl Format {
         match self {
             Format::Mjcf => "--mjcf",
             Format::DexGraspBench => "--dexgraspbench",
+            Format::Gltf => "--gltf",
         }
     }
 }
@@ -101,6 +109,7 @@ impl ExportArgs {
         [
             (Format::Mjcf, &self.mjcf),
             (Format::DexGraspBench, &self.dexgraspbench),
+            (Format::Gltf, &self.gltf),
         ]
         .into_iter()
         .filter_map(|(format, path)| path.as_deref().map(|path| Output { format, path }))
@@ -227,6 +236,19 @@ pub fn run(args: ExportArgs) -> anyhow::Result<()> {
                     args.grasp.display(),
                     pregrasp * 1e3,
                     squeeze * 1e3,
+                    contacts.len()
+                );
+            }
+            Format::Gltf => {
+                let posed = tendongrasp::report::PosedGrasp::new(&scene, &contacts);
+                let bytes = tendongrasp::report::glb_bytes(&posed)
+                    .with_context(|| args.grasp.display().to_string())?;
+                write_atomic(output.path, &bytes)?;
+                println!(
+                    "{}: glTF of {}: the object, {} collision geoms and {} contacts",
+                    output.path.display(),
+                    args.grasp.display(),
+                    posed.parts.len().saturating_sub(1),
                     contacts.len()
                 );
             }

@@ -11,6 +11,7 @@ mod object;
 mod packages;
 mod passive;
 mod reach;
+mod render;
 mod score;
 mod solve;
 pub mod synth;
@@ -43,6 +44,9 @@ enum Command {
     Export(export::ExportArgs),
     /// Read a dataset's grasps (DexGraspNet, BODex, DexGraspBench) into grasp files.
     Import(import::ImportArgs),
+    /// A picture of a posed grasp: the object and the hand's collision geometry, shaded by
+    /// depth, contacts marked, optionally the contact forces (PNG or SVG).
+    Render(render::RenderArgs),
     /// Hand models: forward kinematics.
     #[command(subcommand)]
     Hand(hand::HandCommand),
@@ -65,6 +69,7 @@ pub fn run(cli: Cli) -> anyhow::Result<()> {
         Command::Import(args) => import::run(args),
         Command::Score(args) => score::run(args),
         Command::Forces(args) => forces::run(args),
+        Command::Render(args) => render::run(args),
     }
 }
 
