@@ -6,6 +6,7 @@ mod flags;
 mod forces;
 mod hand;
 mod object;
+mod paper;
 mod passive;
 mod reach;
 mod score;
@@ -36,6 +37,8 @@ enum Command {
     Forces(forces::ForcesArgs),
     /// Fit the hand's pads to targets on an object (inverse kinematics) and write the grasp.
     Fit(fit::FitArgs),
+    /// Regenerate the experiments of Fu & Pollard (IROS 2006): figures, grasps and tables.
+    Paper(paper::PaperArgs),
     /// Hand models: forward kinematics.
     #[command(subcommand)]
     Hand(hand::HandCommand),
@@ -56,6 +59,7 @@ pub fn run(cli: Cli) -> anyhow::Result<()> {
         Command::Fit(args) => fit::run(args),
         Command::Score(args) => score::run(args),
         Command::Forces(args) => forces::run(args),
+        Command::Paper(args) => paper::run(args),
     }
 }
 

@@ -111,7 +111,7 @@ pub struct NoGrasp(String);
 
 /// A bundled file: the project's own when the program runs from its build, else relative to
 /// the working folder.
-fn bundled(relative: &str) -> PathBuf {
+pub(super) fn bundled(relative: &str) -> PathBuf {
     let built = Path::new(env!("CARGO_MANIFEST_DIR")).join(relative);
     if built.is_file() {
         built
