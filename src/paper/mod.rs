@@ -54,13 +54,24 @@ pub struct PoseResult {
     pub outcome: Result<PoseForces, String>,
 }
 
+/// What the hand does at one step of the thumb twist.
+#[derive(Debug, Clone, PartialEq)]
+pub struct TwistForces {
+    /// The largest pure force along each axis (N).
+    pub forces: AxisForces,
+    /// The hand's actuators active at each optimum.
+    pub active: [usize; 6],
+    /// Of those, the thumb's (actuators with a moment on a joint of the thumb's digit).
+    pub thumb_active: [usize; 6],
+}
+
 /// One step of the thumb twist.
 #[derive(Debug, Clone)]
 pub struct TwistStep {
     /// The twist (degrees).
     pub degrees: f64,
     /// Forces and active tendons, or why the fit failed.
-    pub outcome: Result<(AxisForces, [usize; 6]), String>,
+    pub outcome: Result<TwistForces, String>,
 }
 
 /// The abstract contact model at the poses' two contacts.
@@ -93,6 +104,10 @@ pub struct HandExperiments {
     pub twist: Vec<TwistStep>,
 }
 
+/// The twist's continuation step (degrees): each angle is fitted from the pose of the one
+/// before, this far from it.
+pub const TWIST_SUBSTEP: f64 = 5.0;
+
 /// The twist angles of Figs. 4 and 7 (degrees).
 pub const TWIST_DEGREES: [f64; 7] = [0.0, 15.0, 30.0, 45.0, 60.0, 75.0, 90.0];
 
@@ -104,18 +119,42 @@ fn alphas(q: &Quality) -> AxisForces {
     out
 }
 
-fn active(q: &Quality, actuators: usize) -> [usize; 6] {
+/// The number of actuators with activation above [`ACTIVE_THRESHOLD`] at each optimum, among
+/// those `counted` (one flag per actuator of the hand).
+fn active(q: &Quality, counted: &[bool]) -> [usize; 6] {
     let mut out = [0; 6];
     for (o, d) in out.iter_mut().zip(&q.directions) {
         *o = d
             .solution
             .activations
             .iter()
-            .take(actuators)
-            .filter(|a| **a > ACTIVE_THRESHOLD)
+            .zip(counted)
+            .filter(|(a, c)| **c && **a > ACTIVE_THRESHOLD)
             .count();
     }
     out
+}
+
+/// Which of the hand's actuators act on the digit holding `body` at the scene's pose: a
+/// non-zero moment on one of the digit's joints.
+fn digit_actuators(scene: &Scene, body: usize) -> Vec<bool> {
+    let hand = &scene.world.hand;
+    let digit = crate::hand::digits::digits(hand)
+        .into_iter()
+        .find(|d| d.bodies.contains(&body));
+    let dofs: Vec<usize> = hand
+        .joints
+        .iter()
+        .filter(|j| digit.as_ref().is_some_and(|d| d.bodies.contains(&j.body)))
+        .map(|j| j.dof_address)
+        .collect();
+    let mut moment = vec![0.0; hand.nv];
+    (0..hand.actuators.len())
+        .map(|a| {
+            scene.state.actuator_moment(hand, a, &mut moment);
+            dofs.iter().any(|&d| moment[d] != 0.0)
+        })
+        .collect()
 }
 
 /// The paper's tasks: (a) support and (b) push down (10 N along ±y with 1 N disturbances).
@@ -129,9 +168,9 @@ pub fn paper_tasks() -> [Task; 2] {
 fn hand_forces(
     pose: &FittedPose,
     settings: &crate::grasp::MetricSettings,
-) -> Result<(AxisForces, [usize; 6], Quality, Quality), String> {
+) -> Result<(AxisForces, Quality, [usize; 6], Quality, Quality), String> {
     let scene = &pose.scene;
-    let nu = scene.world.hand.actuators.len();
+    let all = vec![true; scene.world.hand.actuators.len()];
     let axes = score(scene, pose.contacts.clone(), settings, &force_axes_task())
         .map_err(|e| e.to_string())?;
     let [support, push] = paper_tasks();
@@ -139,7 +178,8 @@ fn hand_forces(
     let b = score(scene, pose.contacts.clone(), settings, &push).map_err(|e| e.to_string())?;
     Ok((
         alphas(&axes.quality),
-        active(&axes.quality, nu),
+        axes.quality.clone(),
+        active(&axes.quality, &all),
         a.quality,
         b.quality,
     ))
@@ -226,28 +266,43 @@ fn thumb_twist(
         .ok_or_else(|| format!("{} has no pad {}", hand.file(), hand.thumb_pad()))?;
     let pad = base_world.hand.pads[pad_index].clone();
     let sign = twist_sign(from, pad_index);
-    let extra: Vec<_> = TWIST_DEGREES
-        .iter()
-        .map(|d| twisted_pad(&pad, *d, sign))
+    let angles: Vec<f64> = (0..=(TWIST_DEGREES[TWIST_DEGREES.len() - 1] / TWIST_SUBSTEP) as usize)
+        .map(|k| k as f64 * TWIST_SUBSTEP)
         .collect();
+    let extra: Vec<_> = angles.iter().map(|d| twisted_pad(&pad, *d, sign)).collect();
     let names: Vec<String> = extra.iter().map(|p| p.name.clone()).collect();
     let world = Arc::new(paper_world(hand, root, extra).map_err(|e| e.to_string())?);
     let settings = hand.settings();
     let mut base = from.scene.base_pose;
     let mut joints = from.scene.joint_values();
     let mut steps = Vec::new();
-    for (degrees, name) in TWIST_DEGREES.iter().zip(&names) {
-        let file = targets([spec.pads[0], name], &base, joints.clone(), spec.locked);
-        let outcome =
-            fit_targets(Arc::clone(&world), &file, &settings, Path::new(".")).and_then(|fitted| {
-                base = fitted.scene.base_pose;
-                joints = fitted.scene.joint_values();
-                hand_forces(&fitted, &settings).map(|(f, a, _, _)| (f, a))
+    for (degrees, name) in angles.iter().zip(&names) {
+        // 0° is the pose itself; each further angle is fitted from the last one fitted.
+        let fitted = if *degrees == 0.0 {
+            Ok(from.clone())
+        } else {
+            let file = targets([spec.pads[0], name], &base, joints.clone(), spec.locked);
+            fit_targets(Arc::clone(&world), &file, &settings, Path::new("."))
+        };
+        if let Ok(pose) = &fitted {
+            base = pose.scene.base_pose;
+            joints = pose.scene.joint_values();
+        }
+        if TWIST_DEGREES.contains(degrees) {
+            steps.push(TwistStep {
+                degrees: *degrees,
+                outcome: fitted.and_then(|pose| {
+                    let (forces, axes, active, _, _) = hand_forces(&pose, &settings)?;
+                    let thumb =
+                        digit_actuators(&pose.scene, pose.scene.world.hand.pads[pad_index].body);
+                    Ok(TwistForces {
+                        forces,
+                        active,
+                        thumb_active: self::active(&axes, &thumb),
+                    })
+                }),
             });
-        steps.push(TwistStep {
-            degrees: *degrees,
-            outcome,
-        });
+        }
     }
     Ok(steps)
 }
@@ -264,7 +319,7 @@ pub fn run_hand(hand: PaperHand, root: &Path, out: &Path) -> Result<HandExperime
         let file = targets(spec.pads, &base, joints, spec.locked);
         let path = out.join(poses::grasp_name(hand, spec.key));
         let outcome = fit_targets(Arc::clone(&world), &file, &settings, &path).and_then(|pose| {
-            let (forces, active, a, b) = hand_forces(&pose, &settings)?;
+            let (forces, _, active, a, b) = hand_forces(&pose, &settings)?;
             let mut grasp = pose.grasp.clone();
             grasp.task = Some("support".into());
             grasp.scores = Some(serde_json::json!({

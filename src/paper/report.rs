@@ -96,7 +96,7 @@ pub fn twist_svg(e: &HandExperiments) -> String {
             values: s
                 .outcome
                 .as_ref()
-                .map(|(f, _)| f.to_vec())
+                .map(|t| t.forces.to_vec())
                 .unwrap_or_else(|_| vec![None; 6]),
         })
         .collect();
@@ -114,7 +114,10 @@ pub fn twist_svg(e: &HandExperiments) -> String {
 }
 
 fn cell(v: Option<f64>) -> String {
-    v.map_or("–".into(), |x| format!("{x:.3}"))
+    // An LP optimum of 0 can come out as −1e-15: printed as 0.
+    v.map_or("–".into(), |x| {
+        format!("{:.3}", if x.abs() < 5e-4 { 0.0 } else { x })
+    })
 }
 
 fn forces_row(name: &str, f: &AxisForces) -> String {
@@ -133,16 +136,34 @@ pub struct Finding {
     pub detail: String,
 }
 
-fn forces_of<'a>(e: &'a HandExperiments, keys: &[&str]) -> Option<Vec<&'a AxisForces>> {
-    keys.iter()
-        .map(|k| {
-            e.poses
-                .iter()
-                .find(|p| p.spec.key == *k)
-                .and_then(|p| p.outcome.as_ref().ok())
-                .map(|f| &f.forces)
-        })
-        .collect()
+/// The forces of the fitted poses among `keys`, with their keys; `None` when none is fitted.
+fn forces_of<'a>(
+    e: &'a HandExperiments,
+    keys: &[&str],
+) -> Option<Vec<(&'static str, &'a AxisForces)>> {
+    let fitted: Vec<_> = e
+        .poses
+        .iter()
+        .filter(|p| keys.contains(&p.spec.key))
+        .filter_map(|p| p.outcome.as_ref().ok().map(|f| (p.spec.key, &f.forces)))
+        .collect();
+    (!fitted.is_empty()).then_some(fitted)
+}
+
+/// "on A, B (C not fitted)": the poses a finding was checked on.
+fn checked_on(e: &HandExperiments, keys: &[&str]) -> String {
+    let (fitted, missing): (Vec<_>, Vec<_>) = e
+        .poses
+        .iter()
+        .filter(|p| keys.contains(&p.spec.key))
+        .partition(|p| p.outcome.is_ok());
+    let names =
+        |v: &[&super::PoseResult]| v.iter().map(|p| p.spec.key).collect::<Vec<_>>().join(", ");
+    if missing.is_empty() {
+        format!("on {}", names(&fitted))
+    } else {
+        format!("on {} ({} not fitted)", names(&fitted), names(&missing))
+    }
 }
 
 fn support_of(e: &HandExperiments) -> Option<Vec<f64>> {
@@ -175,43 +196,50 @@ pub fn findings(human: &HandExperiments, shadow: &HandExperiments) -> Vec<Findin
     let abc = ["A", "B", "C"];
     out.push(match forces_of(shadow, &abc) {
         Some(f) => {
+            let pairs: Vec<String> = f
+                .iter()
+                .map(|(k, p)| format!("{k}: ±y {:.0} %, ±z {:.0} %", 100.0 * relative(value(p, 2), value(p, 3)), 100.0 * relative(value(p, 4), value(p, 5))))
+                .collect();
             let worst = f
                 .iter()
-                .flat_map(|p| [relative(value(p, 2), value(p, 3)), relative(value(p, 4), value(p, 5))])
+                .flat_map(|(_, p)| [relative(value(p, 2), value(p, 3)), relative(value(p, 4), value(p, 5))])
                 .fold(0.0, f64::max);
             Finding {
                 claim: "Shadow hand, poses A–C: the ±y and the ±z extreme forces are nearly equal (equal antagonistic tendons)",
                 holds: Some(worst <= 0.10),
-                detail: format!("largest relative difference of a ±y or ±z pair: {:.1} %", worst * 100.0),
+                detail: format!("{}: relative differences {}", checked_on(shadow, &abc), pairs.join("; ")),
             }
         }
         None => Finding {
             claim: "Shadow hand, poses A–C: the ±y and the ±z extreme forces are nearly equal (equal antagonistic tendons)",
             holds: None,
-            detail: "poses A–C could not all be fitted".into(),
+            detail: "no pose of A–C could be fitted".into(),
         },
     });
-    let shadow_q = support_of(shadow);
-    out.push(match (forces_of(shadow, &abc), &shadow_q) {
-        (Some(f), Some(q)) => {
-            let q_spread = relative(
-                q[..3].iter().cloned().fold(f64::MIN, f64::max),
-                q[..3].iter().cloned().fold(f64::MAX, f64::min),
-            );
+    let shadow_q: Vec<f64> = shadow
+        .poses
+        .iter()
+        .filter(|p| abc.contains(&p.spec.key))
+        .filter_map(|p| p.outcome.as_ref().ok().map(|f| f.support.unwrap_or(0.0)))
+        .collect();
+    let spread = |v: &[f64]| {
+        relative(
+            v.iter().cloned().fold(f64::MIN, f64::max),
+            v.iter().cloned().fold(f64::MAX, f64::min),
+        )
+    };
+    out.push(match forces_of(shadow, &abc) {
+        Some(f) if f.len() >= 2 => {
+            let q_spread = spread(&shadow_q);
             let force_spread = (0..6)
-                .map(|d| {
-                    let vals: Vec<f64> = f.iter().map(|p| value(p, d)).collect();
-                    relative(
-                        vals.iter().cloned().fold(f64::MIN, f64::max),
-                        vals.iter().cloned().fold(f64::MAX, f64::min),
-                    )
-                })
+                .map(|d| spread(&f.iter().map(|(_, p)| value(p, d)).collect::<Vec<_>>()))
                 .fold(0.0, f64::max);
             Finding {
                 claim: "Shadow hand: poses A–C are close to each other",
                 holds: Some(q_spread <= 0.10 && force_spread <= 0.25),
                 detail: format!(
-                    "Q (a) spread {:.1} %, largest force spread over a direction {:.1} %",
+                    "{}: Q (a) spread {:.1} %, largest force spread over a direction {:.1} %",
+                    checked_on(shadow, &abc),
                     q_spread * 100.0,
                     force_spread * 100.0
                 ),
@@ -220,30 +248,26 @@ pub fn findings(human: &HandExperiments, shadow: &HandExperiments) -> Vec<Findin
         _ => Finding {
             claim: "Shadow hand: poses A–C are close to each other",
             holds: None,
-            detail: "poses A–C could not all be fitted".into(),
+            detail: "fewer than two of A–C could be fitted".into(),
         },
     });
     out.push(match forces_of(human, &abc) {
         Some(f) => {
-            let ratios: Vec<f64> = f
+            // F(+y)/F(−y) per pose; `None` when the pose has no force along either.
+            let ratios: Vec<Option<f64>> = f
                 .iter()
-                .map(|p| {
-                    if value(p, 3) > 0.0 {
-                        value(p, 2) / value(p, 3)
-                    } else {
-                        f64::INFINITY
-                    }
-                })
+                .map(|(_, p)| (value(p, 3) > 0.0).then(|| value(p, 2) / value(p, 3)))
                 .collect();
             Finding {
                 claim:
                     "human hand, poses A–C: strongly asymmetric along ±y (+y much weaker than −y)",
-                holds: Some(ratios.iter().all(|r| *r < 0.5)),
+                holds: Some(ratios.iter().all(|r| r.is_some_and(|r| r < 0.5))),
                 detail: format!(
-                    "F(+y)/F(−y): {}",
+                    "{}: F(+y)/F(−y) {}",
+                    checked_on(human, &abc),
                     ratios
                         .iter()
-                        .map(|r| format!("{r:.2}"))
+                        .map(|r| r.map_or("no force along −y".into(), |r| format!("{r:.2}")))
                         .collect::<Vec<_>>()
                         .join(", ")
                 ),
@@ -252,7 +276,7 @@ pub fn findings(human: &HandExperiments, shadow: &HandExperiments) -> Vec<Findin
         None => Finding {
             claim: "human hand, poses A–C: strongly asymmetric along ±y (+y much weaker than −y)",
             holds: None,
-            detail: "poses A–C could not all be fitted".into(),
+            detail: "no pose of A–C could be fitted".into(),
         },
     });
     let extreme = |e: &HandExperiments, worst: bool, claim: &'static str| match support_of(e) {
@@ -380,15 +404,20 @@ pub fn readme(results: &[HandExperiments]) -> String {
             "\n### Figure {t}: pose {} with the thumb twisted\n\n![Figure {t}]({twist_file})\n\n\
              The thumb's contact turns about its distal phalanx's long axis from the pad (0°) to its side (90°), so \
              that at 90° the pad faces −y; each step is fitted from the previous one. Active tendons are \
-             the hand's actuators with activation above 1e-6 at the optimum.\n\n\
+             the hand's actuators with activation above 1e-6 at the optimum, in brackets the thumb's.\n\n\
              | twist | +x | −x | +y | −y | +z | −z | active tendons at +x, −x, +y, −y, +z, −z |\n|---|---|---|---|---|---|---|---|\n",
             e.twist_pose
         );
         for s in &e.twist {
             match &s.outcome {
-                Ok((forces, active)) => {
-                    let cells: Vec<String> = forces.iter().map(|v| cell(*v)).collect();
-                    let counts: Vec<String> = active.iter().map(|a| a.to_string()).collect();
+                Ok(t) => {
+                    let cells: Vec<String> = t.forces.iter().map(|v| cell(*v)).collect();
+                    let counts: Vec<String> = t
+                        .active
+                        .iter()
+                        .zip(&t.thumb_active)
+                        .map(|(a, th)| format!("{a} ({th})"))
+                        .collect();
                     md += &format!(
                         "| {}° | {} | {} |\n",
                         s.degrees,

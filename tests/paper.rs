@@ -1,0 +1,143 @@
+//! `tendongrasp paper`: the paper's abstract column to its printed digits, the least-squares N
+//! against its closed form, the paper's findings on our models (each holding or contradicted,
+//! with the reason), and the committed report in `report/paper/` current.
+
+mod common;
+
+use common::{scratch_folder, tendongrasp};
+use std::path::{Path, PathBuf};
+use tendongrasp::paper::poses::PaperHand;
+use tendongrasp::paper::report::findings;
+use tendongrasp::paper::{least_squares_normal_force, run_hand, HandExperiments};
+
+fn root() -> PathBuf {
+    PathBuf::from(env!("CARGO_MANIFEST_DIR"))
+}
+
+fn experiments() -> (HandExperiments, HandExperiments) {
+    let out = scratch_folder("paper-lib");
+    (
+        run_hand(PaperHand::Human, &root(), &out).unwrap(),
+        run_hand(PaperHand::Shadow, &root(), &out).unwrap(),
+    )
+}
+
+/// Table I's abstract column: 2μN/10 N for both tasks, printed by the paper as 2.23 (N = 13.94 N)
+/// and 1.987 (N = 12.42 N).
+#[test]
+fn the_abstract_column_equals_the_papers_printed_digits() {
+    let (human, shadow) = experiments();
+    for (e, digits, printed) in [(&human, 2, "2.23"), (&shadow, 3, "1.987")] {
+        for q in [e.abstract_paper.support, e.abstract_paper.push_down] {
+            assert_eq!(format!("{:.*}", digits, q.unwrap()), printed);
+        }
+        // Its extreme forces are N, N, 2μN, 2μN, 2μN, 2μN.
+        let n = e.hand.paper_normal_force();
+        let want = [n, n, 1.6 * n, 1.6 * n, 1.6 * n, 1.6 * n];
+        for (got, want) in e.abstract_paper.forces.iter().zip(want) {
+            assert!((got.unwrap() - want).abs() < 1e-9, "{got:?} against {want}");
+        }
+    }
+}
+
+/// The least-squares N of forces that are exactly the abstract model's at N = 7 is 7, and for
+/// two poses at 6 and 8 it is their mean; a pose with an unbounded force is left out.
+#[test]
+fn least_squares_normal_force_is_the_closed_form() {
+    let unit = [
+        Some(1.0),
+        Some(1.0),
+        Some(1.6),
+        Some(1.6),
+        Some(1.6),
+        Some(1.6),
+    ];
+    let scaled = |n: f64| unit.map(|u| u.map(|u| u * n));
+    let seven = least_squares_normal_force(&unit, &[scaled(7.0)]).unwrap();
+    assert!((seven - 7.0).abs() < 1e-12);
+    let mut unbounded = scaled(100.0);
+    unbounded[0] = None;
+    let mean = least_squares_normal_force(&unit, &[scaled(6.0), scaled(8.0), unbounded]).unwrap();
+    assert!((mean - 7.0).abs() < 1e-12);
+    assert_eq!(least_squares_normal_force(&unit, &[unbounded]), None);
+}
+
+/// The findings the paper explains, on our models. Each verdict is asserted, so that a change
+/// of the models that flips one fails here and is documented anew:
+///
+/// - Shadow ±y and ±z nearly equal in poses A–C: see the report; pose C of our Shadow hand
+///   cannot be fitted to the bottle within 1 mm and 30° (its thumb cannot reach the index's
+///   proximal pad across 65 mm), so the finding is not computable.
+/// - Human +y much weaker than −y in poses A–C: contradicted, and for the reason the report
+///   gives: our human thumb cannot press its pad along its normal (the tabulated moment arms
+///   make its MP flexors too weak against its CMC's), so no force along +x, and with it none
+///   along ±y or ±z, is possible at all; there is no asymmetry to speak of.
+/// - Human pose D worst and Shadow pose D best for task (a): our hands cannot reach pose D (the
+///   index's middle phalanx and the middle finger's distal phalanx 65 mm apart, facing each
+///   other, needs more ab/adduction than either hand has), so neither is computable.
+#[test]
+fn the_papers_findings_on_our_models() {
+    let (human, shadow) = experiments();
+    let verdicts: Vec<Option<bool>> = findings(&human, &shadow).iter().map(|f| f.holds).collect();
+    assert_eq!(verdicts, vec![None, None, Some(false), None, None]);
+    for p in human.poses.iter().filter(|p| p.spec.key != "D") {
+        let f = p.outcome.as_ref().expect("human poses A-C fit");
+        assert!(
+            f.forces[0].unwrap() < 1e-9,
+            "pose {}: the thumb pushes along +x",
+            p.spec.key
+        );
+    }
+}
+
+fn files(dir: &Path) -> Vec<String> {
+    let mut names: Vec<String> = std::fs::read_dir(dir)
+        .unwrap()
+        .map(|e| e.unwrap().file_name().to_string_lossy().to_string())
+        .collect();
+    names.sort();
+    names
+}
+
+/// A grasp file without its paths (relative to where it was written).
+fn without_paths(text: &str) -> serde_json::Value {
+    let mut v: serde_json::Value = serde_json::from_str(text).unwrap();
+    let object = v.as_object_mut().unwrap();
+    object.remove("hand");
+    object.remove("object");
+    v
+}
+
+/// `report/paper/` is what `tendongrasp paper` writes now: the same files, the README and the
+/// figures byte for byte, the grasp files equal but for their paths.
+#[test]
+fn the_committed_report_is_current() {
+    let out = scratch_folder("paper-report");
+    let dir = out.join("paper");
+    let run = tendongrasp(&["paper", "--out", dir.to_str().unwrap()]);
+    assert!(
+        run.status.success(),
+        "{}",
+        String::from_utf8_lossy(&run.stderr)
+    );
+    let committed = root().join("report/paper");
+    assert_eq!(files(&dir), files(&committed));
+    for name in files(&dir) {
+        let (new, old) = (
+            std::fs::read_to_string(dir.join(&name)).unwrap(),
+            std::fs::read_to_string(committed.join(&name)).unwrap(),
+        );
+        if name.ends_with(".json") {
+            assert_eq!(without_paths(&new), without_paths(&old), "{name}");
+        } else {
+            assert!(
+                new == old,
+                "{name} is out of date: run `cargo run --release -- paper --force`"
+            );
+        }
+    }
+    // The second run refuses to overwrite without --force.
+    let again = tendongrasp(&["paper", "--out", dir.to_str().unwrap()]);
+    assert!(!again.status.success());
+    assert!(String::from_utf8_lossy(&again.stderr).contains("--force"));
+}
