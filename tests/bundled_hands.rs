@@ -269,6 +269,19 @@ fn tip_force(
     tip: &str,
     local: Vector3<f64>,
 ) -> f64 {
+    tip_force_with_rigid(model, posture, body, tip, local, &[])
+}
+
+/// [`tip_force`] with the joints `rigid` locked: each gets a free reaction column (any torque),
+/// as the passive constraint `rigid` does, so its equilibrium no longer constrains the muscles.
+fn tip_force_with_rigid(
+    model: &HandModel,
+    posture: &[(&str, f64)],
+    body: &str,
+    tip: &str,
+    local: Vector3<f64>,
+    rigid: &[&str],
+) -> f64 {
     use nalgebra::{DMatrix, DVector, Vector6};
     use tendongrasp::metric::{
         direction_solver, evaluate_quality, Actuation, Backend, Contact, FrictionModel, Problem,
@@ -285,7 +298,8 @@ fn tip_force(
     state.point_jacobian(model, b, &p, &mut rows);
     let (nv, nu) = (model.nv, model.actuators.len());
     // Muscle a at activation e ∈ [0, 1] pulls with force −e F0 (MuJoCo's sign).
-    let mut matrix = DMatrix::zeros(nv, nu);
+    let columns = nu + rigid.len();
+    let mut matrix = DMatrix::zeros(nv, columns);
     let mut moment = vec![0.0; nv];
     for a in 0..nu {
         state.actuator_moment(model, a, &mut moment);
@@ -293,6 +307,13 @@ fn tip_force(
         for d in 0..nv {
             matrix[(d, a)] = moment[d] * lo;
         }
+    }
+    let (mut lower, mut upper) = (DVector::zeros(columns), DVector::from_element(columns, 1.0));
+    for (k, name) in rigid.iter().enumerate() {
+        let joint = &model.joints[model.joint(name).unwrap()];
+        matrix[(joint.dof_address, nu + k)] = 1.0;
+        lower[nu + k] = f64::NEG_INFINITY;
+        upper[nu + k] = f64::INFINITY;
     }
     let d = state.body_quat[b] * local;
     let problem = Problem::new(
@@ -303,8 +324,8 @@ fn tip_force(
             jacobian: DMatrix::from_fn(3, nv, |r, c| rows[r][c]),
             actuation: Actuation {
                 matrix,
-                lower: DVector::zeros(nu),
-                upper: DVector::from_element(nu, 1.0),
+                lower,
+                upper,
             },
         }),
     )
@@ -382,4 +403,45 @@ fn human_thumb_pushes_distally_at_the_key_posture() {
         force(-Vector3::x()) < 1e-9,
         "the pad: see the test's comment"
     );
+}
+
+/// Why the thumb cannot press its pad (hand-data.md §3.1, key-pinch moment arms; the posture of
+/// the test above): a pad force along the pad's normal needs flexion torques at the CMC, MP and
+/// IP in the ratio of their distances to the contact (95 : 54 : 17 mm at this posture) and none
+/// at the two ab/adduction joints; no combination of the eight muscles gives that ratio (every
+/// MP flexor flexes the CMC more than 1.75 times as much, except FPL, which flexes the IP too
+/// much), so the pad pushes 0 N. Relieving any one of the CMC flexion, CMC abduction, MP flexion
+/// or IP equilibria (a rigid joint there) lets it push 10–30 N, the key-pinch order of magnitude
+/// (measured 52 ± 20 N palmar, §3.2); relieving the MP abduction does not. The model lacks
+/// whatever balances those torques in the real thumb; the data at hand (the moment arms, the
+/// MyoHand's oblique axes, the extensor hood's shares) does not supply it.
+#[test]
+fn the_human_thumb_pad_is_blocked_by_its_joint_equilibria_together() {
+    let model = load_mjcf(&bundled("human_hand.xml")).unwrap();
+    let posture = [
+        ("thumb_cmc_flexion", 30.0),
+        ("thumb_mp_flexion", 17.0),
+        ("thumb_ip_flexion", 23.0),
+    ];
+    let pad = |rigid: &[&str]| {
+        tip_force_with_rigid(
+            &model,
+            &posture,
+            "thumb_distal",
+            "thumb_distal_pad",
+            -Vector3::x(),
+            rigid,
+        )
+    };
+    assert!(pad(&[]) < 1e-9, "the pad pushes {} N", pad(&[]));
+    for joint in [
+        "thumb_cmc_flexion",
+        "thumb_cmc_abduction",
+        "thumb_mp_flexion",
+        "thumb_ip_flexion",
+    ] {
+        let f = pad(&[joint]);
+        assert!((10.0..30.0).contains(&f), "{joint} rigid: {f} N");
+    }
+    assert!(pad(&["thumb_mp_abduction"]) < 1e-9);
 }

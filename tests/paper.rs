@@ -63,15 +63,21 @@ fn least_squares_normal_force_is_the_closed_form() {
 }
 
 /// The findings the paper explains, on our models. Each verdict is asserted, so that a change
-/// of the models that flips one fails here and is documented anew:
+/// of the models that flips one fails here and is documented anew (the report says the same):
 ///
-/// - Shadow ±y and ±z nearly equal in poses A–C: see the report; pose C of our Shadow hand
-///   cannot be fitted to the bottle within 1 mm and 30° (its thumb cannot reach the index's
-///   proximal pad across 65 mm), so the finding is not computable.
-/// - Human +y much weaker than −y in poses A–C: contradicted, and for the reason the report
-///   gives: our human thumb cannot press its pad along its normal (the tabulated moment arms
-///   make its MP flexors too weak against its CMC's), so no force along +x, and with it none
-///   along ±y or ±z, is possible at all; there is no asymmetry to speak of.
+/// - Shadow ±y and ±z nearly equal in poses A–C: contradicted on A and B (±z differ by 41 % and
+///   23 %). Equal antagonists make each joint's torque range symmetric, but a force along ±z
+///   is tangential at both contacts and needs a squeeze (normal force, for friction) that is
+///   the same for +z and −z: its joint torques add to those of the +z force and subtract from
+///   those of the −z force, so the extremes are equal only where the squeeze loads other
+///   joints than the ±z force. Pose C cannot be fitted (our Shadow thumb cannot reach the
+///   index's proximal pad across the 65 mm bottle within 1 mm and 30°).
+/// - Shadow poses A–C close to each other: contradicted on A and B (Q (a) 18 % apart): the
+///   index's middle pad is nearer its MCP than the distal pad, and with the URDF's equal 2 N·m
+///   limits on every finger joint the shorter lever gives larger forces.
+/// - Human +y much weaker than −y in poses A–C: contradicted, for the reason the report gives:
+///   our human thumb cannot press its pad along its normal, so no force along +x, and with it
+///   none along ±y or ±z, is possible; there is no asymmetry to speak of.
 /// - Human pose D worst and Shadow pose D best for task (a): our hands cannot reach pose D (the
 ///   index's middle phalanx and the middle finger's distal phalanx 65 mm apart, facing each
 ///   other, needs more ab/adduction than either hand has), so neither is computable.
@@ -79,7 +85,10 @@ fn least_squares_normal_force_is_the_closed_form() {
 fn the_papers_findings_on_our_models() {
     let (human, shadow) = experiments();
     let verdicts: Vec<Option<bool>> = findings(&human, &shadow).iter().map(|f| f.holds).collect();
-    assert_eq!(verdicts, vec![None, None, Some(false), None, None]);
+    assert_eq!(
+        verdicts,
+        vec![Some(false), Some(false), Some(false), None, None]
+    );
     for p in human.poses.iter().filter(|p| p.spec.key != "D") {
         let f = p.outcome.as_ref().expect("human poses A-C fit");
         assert!(
@@ -140,4 +149,19 @@ fn the_committed_report_is_current() {
     let again = tendongrasp(&["paper", "--out", dir.to_str().unwrap()]);
     assert!(!again.status.success());
     assert!(String::from_utf8_lossy(&again.stderr).contains("--force"));
+}
+
+/// `--out` naming a file is refused before anything runs, naming the flag.
+#[test]
+fn an_out_that_is_a_file_is_refused() {
+    let dir = scratch_folder("paper-file");
+    let file = common::write_file(&dir, "not_a_folder", "x");
+    let run = tendongrasp(&["paper", "--out", file.to_str().unwrap()]);
+    assert!(!run.status.success());
+    let stderr = String::from_utf8_lossy(&run.stderr);
+    assert!(
+        stderr.contains("--out") && stderr.contains("is not a folder"),
+        "{stderr}"
+    );
+    assert_eq!(std::fs::read_to_string(&file).unwrap(), "x");
 }

@@ -494,18 +494,32 @@ const DISCUSSION: &str = "
   human hand takes the thumb from Valero-Cuevas et al. (2003), the index finger from Valero-Cuevas et \
   al. (1998) and the middle finger from MyoHand-derived estimates, each extensor mechanism reduced to \
   effective moment arms; its palm layout is the Shadow hand's. Our Shadow hand is actuated at the URDF \
-  effort limits (2 N·m on each finger joint, 5/3/2/2/1 N·m on the thumb), not the paper's torque table. \
-  The poses are fitted by our inverse kinematics, not captured: the finger postures differ, and so \
-  do all moment arms from contact to joint.
+  effort limits (2 N·m on each finger joint, 5/3/2/2/1 N·m on the thumb), not the paper's torque table, \
+  so its forces are about three times the paper's (its fitted N is 35 N against 12.42 N). The poses \
+  are fitted by our inverse kinematics, not captured: the finger postures differ, and so do all the \
+  moment arms from contact to joint.
 - **The human thumb cannot press its pad along its normal** with the tabulated key-pinch moment arms \
-  of Valero-Cuevas et al. (2003) in the orthogonal, intersecting 5-axis description: every muscle that \
-  flexes the MP joint flexes the CMC joint too much (CMC:MP moment-arm ratios FPL 1.3, FPB 2.5, ADD 6.5, \
-  against the about 1.7 a pad force needs at the key posture), and the muscles that would remove the \
-  excess (APL, EPB, EPL) either abduct the CMC or extend the MP. The source itself reports that this \
-  description under-predicts thumbtip forces about 4-fold. So every human pose with the thumb on \
-  contact **a** has no force along +x, and Q = 0 for both tasks; the human rows of Table I for poses \
-  A-C therefore cannot reproduce the paper's 0.54-3.26.
-- **The Shadow hand** is symmetric by construction (every degree of freedom driven by an antagonistic \
-  pair of equal limits), so the findings that rest on that symmetry are expected to hold; the \
-  magnitudes differ from the paper's because the torque limits differ.
+  of Valero-Cuevas et al. (2003) in their orthogonal, intersecting 5-axis description: a pad force \
+  needs CMC, MP and IP flexion torques in the ratio of their distances to the contact (about \
+  95 : 54 : 17 mm at the key posture) and none at the ab/adduction joints, and no combination of the \
+  eight muscles gives it: every MP flexor but FPL flexes the CMC more than 1.75 times as much (FPB \
+  2.5, ADD 6.5), FPL flexes the IP too much, and the muscles that would take the excess away (APL, \
+  EPB, EPL) abduct the CMC or extend the MP. Relieving any one of the CMC flexion, CMC abduction, MP \
+  flexion or IP equilibria lets the pad push 12–27 N (`tests/bundled_hands.rs`); the source itself \
+  reports that this description under-predicts thumbtip forces about 4-fold. Orienting the thumb's \
+  axes as MyoHand's (oblique, 30° between the CMC and MP flexion axes) or halving the extensor hood's \
+  shares does not remove the block. So every human pose with the thumb on contact **a** has no force \
+  along +x, none along ±y and ±z (both contacts must squeeze for friction), and Q = 0 for both tasks: \
+  the human rows of Table I for poses A–C cannot reproduce the paper's 0.54–3.26.
+- **Pose D** (the index finger's middle phalanx and the middle finger's distal phalanx facing each \
+  other across the 65 mm bottle) needs a spread our hands do not have (±15° and ±20° of MCP \
+  ab/adduction, knuckles 22 mm apart): the best fit ends millimetres and tens of degrees from its \
+  targets, so neither hand has a pose D. **Shadow pose C** (thumb tip and the index's proximal pad) \
+  ends 1.3 mm and 30° from its targets, pressing the bottle 0.13 mm, and is not kept either.
+- **The Shadow hand's symmetry.** Equal antagonists make each joint's torque range symmetric, but a \
+  force along ±z (or ±y) is tangential at both contacts and needs a squeeze for friction that is the \
+  same for both signs: its joint torques add to those of the force one way and subtract the other, so \
+  the extremes are equal only where the squeeze loads joints the tangential force does not. In our \
+  fitted poses it does load them (±z differ by 41 % in pose A), so the paper's near-equality is \
+  contradicted here; the thumb twist does reproduce its +x maximum at 45°.
 ";
