@@ -6,7 +6,7 @@ use std::path::{Path, PathBuf};
 use std::time::Instant;
 use tendongrasp::format::{check_output, write_atomic};
 use tendongrasp::paper::poses::PaperHand;
-use tendongrasp::paper::{poses, report, run_hand};
+use tendongrasp::paper::{poses, report, run_hand, synthesis};
 
 #[derive(Debug, Args)]
 pub struct PaperArgs {
@@ -39,6 +39,7 @@ pub fn run(args: PaperArgs) -> anyhow::Result<()> {
             names.push(poses::grasp_name(hand, spec.key));
         }
     }
+    names.extend(synthesis::SYNTHESIS_FILES.map(PathBuf::from));
     if std::fs::metadata(&args.out).is_ok_and(|m| !m.is_dir()) {
         anyhow::bail!("--out {}: is not a folder", args.out.display());
     }
@@ -49,6 +50,7 @@ pub fn run(args: PaperArgs) -> anyhow::Result<()> {
     for hand in hands {
         results.push(run_hand(hand, &root, &args.out).map_err(anyhow::Error::msg)?);
     }
+    let figure9 = synthesis::figure9(&root, &args.out).map_err(anyhow::Error::msg)?;
     std::fs::create_dir_all(&args.out).map_err(|e| {
         anyhow::anyhow!(
             "--out {}: cannot create the folder: {e}",
@@ -68,9 +70,14 @@ pub fn run(args: PaperArgs) -> anyhow::Result<()> {
             }
         }
     }
+    for (g, file) in figure9.grasps.iter().zip(synthesis::SYNTHESIS_FILES) {
+        if let Ok(g) = g {
+            write_atomic(&args.out.join(file), g.grasp.to_json().as_bytes())?;
+        }
+    }
     write_atomic(
         &args.out.join("README.md"),
-        report::readme(&results).as_bytes(),
+        report::readme(&results, &figure9).as_bytes(),
     )?;
     eprintln!(
         "wrote {} ({:.1} s)",

@@ -6,6 +6,7 @@
 
 pub mod poses;
 pub mod report;
+pub mod synthesis;
 
 use crate::grasp::{
     abstract_problem, extreme_forces, force_axes_task, score, GraspFile, GraspSolver, Scene,

@@ -324,7 +324,7 @@ fn abstract_row(label: &str, m: &AbstractModel) -> String {
 }
 
 /// The README of the report.
-pub fn readme(results: &[HandExperiments]) -> String {
+pub fn readme(results: &[HandExperiments], figure9: &super::synthesis::SynthesisFigure) -> String {
     let mut md = String::from(
         "# Fu & Pollard (IROS 2006) regenerated\n\n\
          Written by `tendongrasp paper`; do not edit by hand (regenerate it). The paper's own numbers \
@@ -479,6 +479,40 @@ pub fn readme(results: &[HandExperiments]) -> String {
                 None => "not computable",
             };
             md += &format!("| {} | {verdict} | {} |\n", f.claim, f.detail);
+        }
+    }
+    md += &format!(
+        "\n## Figure 9: multi-contact grasps of the spray bottle\n\n\
+         The Shadow hand on `objects/spray_bottle.obj`, found by the synthesis library (`synth`'s search) \
+         for task (a) with {} candidates per search and seed {}: the best grasp of the type without \
+         the thumb (`power`: the palm with the fingers' proximal and middle pads), and the best \
+         `thumb+4` grasps with the palm facing up (+y) and down. The paper's three grasps had Q = \
+         1.55 (no thumb), 24.3 (palm up) and 13.2 (palm down).\n\n\
+         | grasp | type | Q (a) | palm normal (bottle frame) | pads in contact | grasp file |\n|---|---|---|---|---|---|\n",
+        super::synthesis::SYNTHESIS_BUDGET,
+        super::synthesis::SYNTHESIS_SEED
+    );
+    let labels = ["without the thumb", "thumb, palm up", "thumb, palm down"];
+    for ((g, file), label) in figure9
+        .grasps
+        .iter()
+        .zip(super::synthesis::SYNTHESIS_FILES)
+        .zip(labels)
+    {
+        match g {
+            Ok(g) => {
+                md += &format!(
+                    "| {} | {} | {:.3} | [{:.2}, {:.2}, {:.2}] | {} | [{file}]({file}) |\n",
+                    g.label,
+                    g.grasp_type,
+                    g.quality,
+                    g.palm_normal.x,
+                    g.palm_normal.y,
+                    g.palm_normal.z,
+                    g.pads.join(", ")
+                )
+            }
+            Err(reason) => md += &format!("| {label} | – | – | – | – | not found: {reason} |\n"),
         }
     }
     md += DISCUSSION;

@@ -1,0 +1,147 @@
+//! The idea of the paper's Fig. 9: multi-contact grasps of the spray bottle picked by the
+//! metric, one without the thumb (the palm opposing the fingers) and two with the thumb in
+//! different hand orientations (palm up, palm down), each with its Q for task (a). They come
+//! from the synthesis library ([`crate::search::search`]) with a small budget and a fixed seed.
+
+use crate::grasp::{
+    passive_constraints, EvaluationSettings, GraspFile, MetricSettings, Scene, World,
+};
+use crate::search::{search, Diversity, SearchSettings, Silent, DEFAULT_PATIENCE};
+use crate::task::Task;
+use nalgebra::{Isometry3, Vector3};
+use std::path::Path;
+use std::sync::Arc;
+
+/// Candidates per search (one search without the thumb, one with it).
+pub const SYNTHESIS_BUDGET: u64 = 600;
+/// The searches' seed.
+pub const SYNTHESIS_SEED: u64 = 1;
+
+/// One grasp of the figure.
+#[derive(Debug, Clone)]
+pub struct SynthesisGrasp {
+    /// What the grasp is meant to show.
+    pub label: &'static str,
+    /// Its grasp type.
+    pub grasp_type: String,
+    /// Q for task (a).
+    pub quality: f64,
+    /// The palm's facing in the bottle's frame (the Shadow palm's −y).
+    pub palm_normal: Vector3<f64>,
+    /// The pads in contact.
+    pub pads: Vec<String>,
+    /// The grasp file.
+    pub grasp: GraspFile,
+}
+
+/// The figure's three grasps (each `Err` with the reason when the search found none).
+#[derive(Debug, Clone)]
+pub struct SynthesisFigure {
+    /// No thumb, palm up, palm down.
+    pub grasps: Vec<Result<SynthesisGrasp, String>>,
+}
+
+/// The grasp files' names.
+pub const SYNTHESIS_FILES: [&str; 3] = [
+    "spray_no_thumb.json",
+    "spray_thumb_palm_up.json",
+    "spray_thumb_palm_down.json",
+];
+
+/// Runs the searches on the bundled Shadow hand and spray bottle (under `root`), the grasp
+/// files' paths relative to `out`.
+pub fn figure9(root: &Path, out: &Path) -> Result<SynthesisFigure, String> {
+    let world = Arc::new(
+        World::from_files(
+            &root.join("hands/shadow_hand.xml"),
+            &root.join("objects/spray_bottle.obj"),
+            1.0,
+            Isometry3::identity(),
+        )
+        .map_err(|e| e.to_string())?,
+    );
+    let task = Task::load("support").map_err(|e| e.to_string())?;
+    let metric = MetricSettings::default();
+    let scene = Scene::new(Arc::clone(&world));
+    let passive = passive_constraints(&scene, &metric).map_err(|e| e.to_string())?;
+    let run = |types: &str| {
+        let settings = SearchSettings {
+            budget: SYNTHESIS_BUDGET,
+            chains: 16,
+            top: 10,
+            seed: SYNTHESIS_SEED,
+            grasp_types: Some(vec![types.to_string()]),
+            evaluation: EvaluationSettings::search(
+                metric.clone(),
+                1e-3,
+                passive.inequalities.clone(),
+            ),
+            diversity: Diversity::default(),
+            time_limit: None,
+            patience: DEFAULT_PATIENCE,
+        };
+        search(Arc::clone(&world), &task, &settings, &Silent).map_err(|e| e.to_string())
+    };
+    let pick = |result: &crate::search::SearchResult,
+                label: &'static str,
+                file: &str,
+                keep: &dyn Fn(&Vector3<f64>) -> bool|
+     -> Result<SynthesisGrasp, String> {
+        result
+            .grasps
+            .iter()
+            .map(|g| (g, g.palm.rotation * -Vector3::y()))
+            .find(|(_, n)| keep(n))
+            .map(|(g, n)| {
+                let mut pads: Vec<String> = g
+                    .evaluation
+                    .contacts
+                    .iter()
+                    .filter_map(|c| c.pad.clone())
+                    .collect();
+                pads.sort();
+                pads.dedup();
+                SynthesisGrasp {
+                    label,
+                    grasp_type: result.types[g.grasp_type].name.clone(),
+                    quality: g.evaluation.valid_quality().unwrap_or(0.0),
+                    palm_normal: n,
+                    pads,
+                    grasp: g
+                        .evaluation
+                        .grasp_file(&world, &metric, "support", &out.join(file)),
+                }
+            })
+            .ok_or_else(|| {
+                format!(
+                    "none among the {} valid grasps of {} candidates",
+                    result.grasps.len(),
+                    result.counts.candidates
+                )
+            })
+    };
+    let power = run("power")?;
+    let thumb = run("thumb+4")?;
+    Ok(SynthesisFigure {
+        grasps: vec![
+            pick(
+                &power,
+                "without the thumb (palm and fingers)",
+                SYNTHESIS_FILES[0],
+                &|_| true,
+            ),
+            pick(
+                &thumb,
+                "thumb and fingers, palm up",
+                SYNTHESIS_FILES[1],
+                &|n| n.y >= 0.0,
+            ),
+            pick(
+                &thumb,
+                "thumb and fingers, palm down",
+                SYNTHESIS_FILES[2],
+                &|n| n.y < 0.0,
+            ),
+        ],
+    })
+}
