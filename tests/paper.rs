@@ -165,3 +165,31 @@ fn an_out_that_is_a_file_is_refused() {
     );
     assert_eq!(std::fs::read_to_string(&file).unwrap(), "x");
 }
+
+/// The committed pose files score, through `score`, to the Q they record for task (a): the
+/// pose, its explicit contacts and its passive constraints (the Shadow hand's rigid J1) are all
+/// in the file.
+#[test]
+fn the_pose_files_score_to_their_recorded_quality() {
+    for name in [
+        "shadow_pose_a.json",
+        "shadow_pose_b.json",
+        "human_pose_a.json",
+    ] {
+        let path = root().join("report/paper").join(name);
+        let recorded: serde_json::Value =
+            serde_json::from_str(&std::fs::read_to_string(&path).unwrap()).unwrap();
+        let run = tendongrasp(&["score", "--grasp", path.to_str().unwrap(), "--json"]);
+        assert!(
+            run.status.success(),
+            "{}",
+            String::from_utf8_lossy(&run.stderr)
+        );
+        let scored: serde_json::Value = serde_json::from_slice(&run.stdout).unwrap();
+        let (got, want) = (
+            scored["quality"].as_f64().unwrap_or(0.0),
+            recorded["scores"]["quality"].as_f64().unwrap_or(0.0),
+        );
+        assert!((got - want).abs() < 1e-9, "{name}: {got} against {want}");
+    }
+}
