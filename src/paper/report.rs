@@ -72,10 +72,11 @@ pub fn forces_svg(e: &HandExperiments) -> String {
             values: m.forces.to_vec(),
         });
     }
+    series.retain(|s| s.values.iter().any(Option::is_some));
     let (f, _) = figure_numbers(e.hand);
     bar_chart_svg(
         &format!(
-            "Fig. {f}: extreme forces of the {} hand's poses A-D, μ = 0.8",
+            "Fig. {f}: extreme forces of the {} hand's fitted poses, μ = 0.8",
             e.hand.name()
         ),
         "force (N)",
@@ -99,6 +100,7 @@ pub fn twist_svg(e: &HandExperiments) -> String {
                 .map(|t| t.forces.to_vec())
                 .unwrap_or_else(|_| vec![None; 6]),
         })
+        .filter(|s| s.values.iter().any(Option::is_some))
         .collect();
     let (_, t) = figure_numbers(e.hand);
     bar_chart_svg(
@@ -380,7 +382,7 @@ pub fn readme(results: &[HandExperiments], figure9: &super::synthesis::Synthesis
             }
         }
         md += &format!(
-            "\n### Figure {f}: extreme forces (N)\n\n![Figure {f}]({forces_file})\n\n| | +x | −x | +y | −y | +z | −z |\n|---|---|---|---|---|---|---|\n"
+            "\n### Figure {f}: extreme forces (N)\n\n![Figure {f}]({forces_file})\n\nPoses that could not be fitted are left out of the chart.\n\n| | +x | −x | +y | −y | +z | −z |\n|---|---|---|---|---|---|---|\n"
         );
         for p in &e.poses {
             let forces = p.outcome.as_ref().map(|f| f.forces).unwrap_or([None; 6]);

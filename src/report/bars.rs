@@ -41,6 +41,9 @@ pub fn bar_chart_svg(
     series: &[BarSeries],
 ) -> String {
     let (width, height) = (720.0, 420.0);
+    // Legend entries 220 px apart, three to a row; rows past the first add to the height.
+    let legend_rows = series.len().max(1).div_ceil(3);
+    let total_height = height + 18.0 * (legend_rows - 1) as f64;
     let (left, right, top, bottom) = (70.0, 20.0, 50.0, 60.0);
     let plot_w = width - left - right;
     let plot_h = height - top - bottom;
@@ -51,7 +54,7 @@ pub fn bar_chart_svg(
     let top_value = nice_ceiling(max);
     let y = |v: f64| top + plot_h * (1.0 - v.max(0.0) / top_value);
     let mut svg = format!(
-        "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"{width}\" height=\"{height}\" viewBox=\"0 0 {width} {height}\" font-family=\"sans-serif\" font-size=\"12\">\n<rect width=\"100%\" height=\"100%\" fill=\"white\"/>\n<text x=\"{}\" y=\"24\" text-anchor=\"middle\" font-size=\"15\">{}</text>\n",
+        "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"{width}\" height=\"{total_height}\" viewBox=\"0 0 {width} {total_height}\" font-family=\"sans-serif\" font-size=\"12\">\n<rect width=\"100%\" height=\"100%\" fill=\"white\"/>\n<text x=\"{}\" y=\"24\" text-anchor=\"middle\" font-size=\"15\">{}</text>\n",
         width / 2.0,
         escape(title)
     );
@@ -115,8 +118,8 @@ pub fn bar_chart_svg(
         top + plot_h
     );
     for (s, ser) in series.iter().enumerate() {
-        let x = left + 10.0 + 220.0 * s as f64;
-        let yl = height - 18.0;
+        let x = left + 10.0 + 220.0 * (s % 3) as f64;
+        let yl = height - 18.0 + 18.0 * (s / 3) as f64;
         svg += &format!(
             "<rect x=\"{x:.1}\" y=\"{:.1}\" width=\"12\" height=\"12\" fill=\"{}\"/>\n<text x=\"{:.1}\" y=\"{yl:.1}\">{}</text>\n",
             yl - 10.0,
