@@ -9,6 +9,7 @@ mod hand;
 mod import;
 mod object;
 mod packages;
+mod paper;
 mod passive;
 mod reach;
 mod render;
@@ -47,6 +48,8 @@ enum Command {
     /// A picture of a posed grasp: the object and the hand's collision geometry, shaded by
     /// depth, contacts marked, optionally the contact forces (PNG or SVG).
     Render(render::RenderArgs),
+    /// Regenerate the experiments of Fu & Pollard (IROS 2006): figures, grasps and tables.
+    Paper(paper::PaperArgs),
     /// Hand models: forward kinematics.
     #[command(subcommand)]
     Hand(hand::HandCommand),
@@ -70,6 +73,7 @@ pub fn run(cli: Cli) -> anyhow::Result<()> {
         Command::Score(args) => score::run(args),
         Command::Forces(args) => forces::run(args),
         Command::Render(args) => render::run(args),
+        Command::Paper(args) => paper::run(args),
     }
 }
 
