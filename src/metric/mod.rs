@@ -18,6 +18,7 @@
 //! for many directions; [`evaluate_quality`] runs the task ([`evaluate_quality_into`] reuses
 //! the result's buffers, for searches).
 
+pub mod classic;
 mod clarabel_backend;
 mod contact;
 mod error;
