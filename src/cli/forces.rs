@@ -1,4 +1,4 @@
-//! `tendongrasp forces --grasp G.json [--plot forces.svg]`.
+//! `tendongrasp forces --grasp G.json [--plot forces.svg] [--explain] [--json]`.
 
 use super::flags;
 use super::score::{GraspInput, LoadedGrasp};
@@ -8,7 +8,8 @@ use serde_json::json;
 use std::path::PathBuf;
 use tendongrasp::format::{check_output, write_atomic};
 use tendongrasp::grasp::{
-    abstract_problem, explain_zero, extreme_forces, force_axes_task, score, FORCE_AXES,
+    abstract_problem, direction_limits, explain_zero, extreme_forces, force_axes_task, score,
+    FORCE_AXES,
 };
 use tendongrasp::metric::Quality;
 use tendongrasp::numbers::Quantity;
@@ -30,6 +31,10 @@ pub struct ForcesArgs {
     /// Print JSON.
     #[arg(long)]
     json: bool,
+    /// For each axis: the saturated actuators, the contacts at their limits, the loaded
+    /// passive constraints and dα per newton of each binding actuator's force.
+    #[arg(long)]
+    explain: bool,
 }
 
 fn forces(q: &Quality) -> Vec<Option<f64>> {
@@ -67,6 +72,14 @@ pub fn run(args: ForcesArgs) -> anyhow::Result<()> {
             explanations.push(e);
         }
     }
+    let mut limits = Vec::new();
+    if args.explain {
+        for (i, (label, _)) in FORCE_AXES.iter().enumerate() {
+            if let Some(l) = direction_limits(&scene, &scored, i, label).with_context(context)? {
+                limits.push(l);
+            }
+        }
+    }
     let hand = &scored.quality;
     let (h, a) = (forces(hand), forces(&abstract_model));
     let labels: Vec<String> = FORCE_AXES.iter().map(|(n, _)| n.to_string()).collect();
@@ -76,12 +89,11 @@ pub fn run(args: ForcesArgs) -> anyhow::Result<()> {
             .zip(h.iter().zip(&a))
             .map(|(l, (h, a))| json!({ "direction": l, "hand": h, "abstract": a }))
             .collect();
-        println!(
-            "{}",
-            serde_json::to_string_pretty(
-                &json!({ "frame": "object", "unit": "N", "normal_force": args.normal_force, "friction": settings.friction, "forces": rows, "explanations": explanations })
-            )?
-        );
+        let mut v = json!({ "frame": "object", "unit": "N", "normal_force": args.normal_force, "friction": settings.friction, "forces": rows, "explanations": explanations });
+        if args.explain {
+            v["limits"] = json!(limits);
+        }
+        println!("{}", serde_json::to_string_pretty(&v)?);
     } else {
         println!(
             "{}: extreme forces along the object's axes (N), {} contacts, μ = {}",
@@ -99,6 +111,9 @@ pub fn run(args: ForcesArgs) -> anyhow::Result<()> {
         }
         for e in &explanations {
             println!("why: {e}");
+        }
+        for l in &limits {
+            println!("{}", l.sentence());
         }
     }
     if let Some(plot) = &args.plot {

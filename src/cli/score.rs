@@ -1,4 +1,5 @@
-//! `tendongrasp score --grasp G.json --task T.toml [--hand H] [--object O] [--json]`.
+//! `tendongrasp score --grasp G.json --task T.toml [--hand H] [--object O] [--metrics LIST]
+//! [--torque-scaling graspit|dexnet|q1] [--explain] [--json]`.
 
 use super::passive::PassiveArgs;
 use super::solve::{describe, table};
@@ -8,10 +9,12 @@ use clap::Args;
 use serde_json::{json, Value};
 use std::path::{Path, PathBuf};
 use tendongrasp::grasp::{
-    actuator_names, detect_contacts, explain_zero, explicit_contact_warnings, explicit_contacts,
-    resolve, score, scores_json, GraspFile, MetricSettings, Scene, SceneContact, Score,
+    actuator_names, detect_contacts, direction_limits, explain_zero, explicit_contact_warnings,
+    explicit_contacts, metric_values, metrics_json, resolve, score, scores_json, ClassicSettings,
+    GraspFile, MetricName, MetricSettings, MetricValue, ObjectRadii, Scene, SceneContact, Score,
     DEFAULT_CONTACT_TOLERANCE,
 };
+use tendongrasp::metric::classic::TorqueScaling;
 use tendongrasp::numbers::Quantity;
 use tendongrasp::task::Task;
 
@@ -90,9 +93,70 @@ pub struct ScoreArgs {
     /// Print JSON (the `solve` result plus `contacts` and `penetration`).
     #[arg(long)]
     json: bool,
+    #[command(flatten)]
+    metrics: MetricArgs,
+    /// For each limiting task wrench: the saturated actuators, the contacts at their limits,
+    /// the loaded passive constraints and dα per newton of each binding actuator's force.
+    #[arg(long)]
+    explain: bool,
+}
+
+/// The metrics a command reports beside Q (shared by `score` and `rank`).
+#[derive(Debug, Args)]
+pub struct MetricArgs {
+    /// Metrics to report, comma-separated: tendon, abstract, epsilon-l1, epsilon-linf, volume,
+    /// ellipsoid.
+    #[arg(long, value_name = "LIST")]
+    pub metrics: Option<String>,
+    /// How ε, volume and ellipsoid scale torques: graspit (about the centre of mass, divided
+    /// by the object's largest radius), dexnet (divided by the median moment arm) or q1
+    /// (about the contacts' centroid, divided by their mean radius).
+    #[arg(long, default_value = "graspit", value_name = "NAME")]
+    pub torque_scaling: String,
+    /// The abstract model's largest normal force per contact (N; the paper's 13.94 N).
+    #[arg(long, default_value_t = 13.94)]
+    pub normal_force: f64,
+}
+
+impl MetricArgs {
+    /// The metrics asked for (default `tendon`) and the classic settings.
+    pub fn resolve(&self) -> anyhow::Result<(Vec<MetricName>, ClassicSettings)> {
+        flags::positive("--normal-force", self.normal_force, Quantity::Force)?;
+        let names = MetricName::parse_list(self.metrics.as_deref().unwrap_or("tendon"))
+            .map_err(|e| anyhow::anyhow!("--metrics: {e}"))?;
+        let scaling = TorqueScaling::from_name(&self.torque_scaling).ok_or_else(|| {
+            anyhow::anyhow!(
+                "--torque-scaling: unknown scaling `{}`: use graspit, dexnet or q1",
+                self.torque_scaling
+            )
+        })?;
+        Ok((
+            names,
+            ClassicSettings {
+                scaling,
+                normal_force: self.normal_force,
+            },
+        ))
+    }
+}
+
+/// The metrics as text lines, one per metric: name, value and the reason of a 0 or missing one.
+pub fn metrics_text(values: &[MetricValue]) -> String {
+    let mut out = String::new();
+    for v in values {
+        let value = v.value.map_or("-".to_string(), |x| format!("{x:.6}"));
+        let why = v
+            .reason
+            .as_ref()
+            .map(|r| format!("  ({r})"))
+            .unwrap_or_default();
+        out += &format!("  {:<13} {value:>12}{why}\n", v.name.name());
+    }
+    out
 }
 
 pub fn run(args: ScoreArgs) -> anyhow::Result<()> {
+    let (names, classic) = args.metrics.resolve()?;
     let LoadedGrasp {
         grasp,
         scene,
@@ -128,6 +192,20 @@ pub fn run(args: ScoreArgs) -> anyhow::Result<()> {
         }
         _ => None,
     };
+    let radii = ObjectRadii::of(&scene.world);
+    let values = metric_values(&scene, &result, &settings, &radii, &classic, &names);
+    let limits = if args.explain {
+        limiting_directions(&result)
+            .into_iter()
+            .map(|i| direction_limits(&scene, &result, i, &format!("task wrench {i}")))
+            .collect::<Result<Vec<_>, _>>()
+            .with_context(context)?
+            .into_iter()
+            .flatten()
+            .collect()
+    } else {
+        Vec::new()
+    };
     let ik_residual = grasp
         .scores
         .as_ref()
@@ -143,14 +221,46 @@ pub fn run(args: ScoreArgs) -> anyhow::Result<()> {
         );
         v["ik_residual"] = json!(ik_residual);
         v["explanation"] = json!(explanation);
+        v["metrics"] = metrics_json(&scene, &result, &radii, &classic, &values);
+        if args.explain {
+            v["limits"] = json!(limits);
+        }
         println!("{}", serde_json::to_string_pretty(&v)?);
     } else {
         print!("{}", report(path, &scene, &result, ik_residual));
         if let Some(e) = explanation {
             println!("why: {e}");
         }
+        if args.metrics.metrics.is_some() {
+            let reference = radii.reference(&scene, &result, classic.scaling).ok();
+            let how = reference.map_or(String::new(), |r| {
+                format!(
+                    " (torques divided by {:.4} m, {})",
+                    r.length,
+                    classic.scaling.name()
+                )
+            });
+            println!("\nmetrics{how}:\n{}", metrics_text(&values).trim_end());
+        }
+        for l in &limits {
+            println!("{}", l.sentence());
+        }
     }
     Ok(())
+}
+
+/// The task wrenches that attain Q (within 1e-9 relative), the limiting one first.
+fn limiting_directions(s: &Score) -> Vec<usize> {
+    let Some(q) = s.quality.quality else {
+        return Vec::new();
+    };
+    let mut out: Vec<usize> = s.quality.limiting_task.into_iter().collect();
+    for (i, d) in s.quality.directions.iter().enumerate() {
+        if d.ratio.is_some_and(|r| r <= q + 1e-9 * q.abs().max(1.0)) && !out.contains(&i) {
+            out.push(i);
+        }
+    }
+    out
 }
 
 fn report(path: &Path, scene: &Scene, s: &Score, ik_residual: Option<f64>) -> String {

@@ -4,10 +4,12 @@
 //! actuators, task wrenches rotated into the scene).
 
 mod assemble;
+mod classic;
 mod contacts;
 mod evaluate;
 mod explain;
 mod file;
+mod limits;
 mod results;
 mod scene;
 mod targets;
@@ -16,6 +18,9 @@ mod world;
 pub use assemble::{
     abstract_problem, actuation, contact_jacobian, extreme_forces, force_axes_task, metric_problem,
     passive_constraints, score, score_with, task_in_scene, GraspSolver, Score, FORCE_AXES,
+};
+pub use classic::{
+    metric_values, metrics_json, ClassicSettings, MetricName, MetricValue, ObjectRadii,
 };
 pub use contacts::{
     detect_contacts, explicit_contact_warnings, explicit_contacts, max_penetration, pad_touches,
@@ -29,6 +34,7 @@ pub use file::{
     resolve, ContactSpec, FrictionModelName, GraspFile, MetricSettings, Pose, MAX_GRASP_FILE_BYTES,
     UNIT_QUATERNION_TOLERANCE,
 };
+pub use limits::{direction_limits, DirectionLimits, LoadedConstraint, Saturated, Sensitivity};
 pub use results::{actuator_names, contact_json, scores_json};
 pub use scene::Scene;
 pub use targets::{relative_path, TargetSpec, TargetsFile};

@@ -45,6 +45,8 @@ pub struct ClarabelSolver {
     ray_forces: Vec<nalgebra::Vector3<f64>>,
     /// The optimum in the problem's units.
     unscaled: Vec<f64>,
+    /// The constraint rows of each activation's finite bounds, `[lower, upper]`.
+    bound_rows: Vec<[Option<usize>; 2]>,
 }
 
 /// Largest relative constraint violation (of α, or of the force scale where α is smaller) and
@@ -219,17 +221,22 @@ impl ClarabelSolver {
                 }
             }
         }
+        let mut bound_rows = Vec::new();
         if let Some(t) = problem.transmission() {
             let act = &t.actuation;
             for i in 0..act.matrix.ncols() {
                 let col = layout.activation_offset + i;
                 let c = units[col];
+                let mut pair = [None; 2];
                 if act.upper[i].is_finite() {
+                    pair[1] = Some(rows.b.len());
                     rows.push(&[(col, 1.0)], act.upper[i] / c);
                 }
                 if act.lower[i].is_finite() {
+                    pair[0] = Some(rows.b.len());
                     rows.push(&[(col, -1.0)], -act.lower[i] / c);
                 }
+                bound_rows.push(pair);
             }
         }
         let nonneg_rows = rows.b.len() - zero_rows;
@@ -270,7 +277,33 @@ impl ClarabelSolver {
                     .all(|c| c.max_normal_force.is_some()),
             ray_forces: Vec::new(),
             unscaled: Vec::new(),
+            bound_rows,
         })
+    }
+
+    /// The sensitivities of α to each activation's bounds at the last solve's optimum, from
+    /// the LP duals: `[∂α/∂lower_i, ∂α/∂upper_i]` per activation column (0 for an infinite
+    /// bound or one that does not bind).
+    ///
+    /// With the LP in clarabel's form `min −α̃  s.t.  A x̃ + s = b, s ≥ 0` (variables in units,
+    /// `x = u ⊙ x̃`), the optimum moves by `−z_r` per unit of `b_r`, `z` the duals; the bound
+    /// row `ã_i ≤ upper_i / c_i` then gives `∂α/∂upper_i = S z_r / c_i` and the row
+    /// `−ã_i ≤ −lower_i / c_i` gives `∂α/∂lower_i = −S z_r / c_i` (`S` the unit of α). Where
+    /// the optimum is degenerate the duals are not unique and these are one of the
+    /// subgradients (the interior-point method's, near the middle of the optimal dual face).
+    /// Meaningful only after a solve that ended optimal.
+    pub fn activation_bound_sensitivities(&self) -> Vec<[f64; 2]> {
+        let z = &self.solver.solution.z;
+        let alpha_unit = self.units[super::layout::ALPHA];
+        self.bound_rows
+            .iter()
+            .enumerate()
+            .map(|(i, pair)| {
+                let c = self.units[self.layout.activation_offset + i];
+                let dual = |row: Option<usize>| row.map_or(0.0, |r| alpha_unit * z[r] / c);
+                [-dual(pair[0]), dual(pair[1])]
+            })
+            .collect()
     }
 }
 
