@@ -30,6 +30,7 @@ pub mod ik;
 pub mod metric;
 pub mod numbers;
 pub mod object;
+pub mod rank;
 pub mod report;
 pub mod search;
 pub mod task;

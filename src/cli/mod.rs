@@ -7,6 +7,7 @@ mod forces;
 mod hand;
 mod object;
 mod passive;
+mod rank;
 mod reach;
 mod score;
 mod solve;
@@ -34,6 +35,8 @@ enum Command {
     /// The extreme forces a posed grasp can apply along the object's axes, against the abstract
     /// contact model.
     Forces(forces::ForcesArgs),
+    /// Rank a set of grasps by a metric and compare the ranking with other metrics'.
+    Rank(rank::RankArgs),
     /// Fit the hand's pads to targets on an object (inverse kinematics) and write the grasp.
     Fit(fit::FitArgs),
     /// Hand models: forward kinematics.
@@ -56,6 +59,7 @@ pub fn run(cli: Cli) -> anyhow::Result<()> {
         Command::Fit(args) => fit::run(args),
         Command::Score(args) => score::run(args),
         Command::Forces(args) => forces::run(args),
+        Command::Rank(args) => rank::run(args),
     }
 }
 

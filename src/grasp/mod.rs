@@ -12,6 +12,7 @@ mod file;
 mod limits;
 mod results;
 mod scene;
+mod set;
 mod targets;
 mod world;
 
@@ -37,6 +38,7 @@ pub use file::{
 pub use limits::{direction_limits, DirectionLimits, LoadedConstraint, Saturated, Sensitivity};
 pub use results::{actuator_names, contact_json, scores_json};
 pub use scene::Scene;
+pub use set::{read_grasp_set, score_set, GraspEntry, SetOptions, SetScore, MAX_SET_FILE_BYTES};
 pub use targets::{relative_path, TargetSpec, TargetsFile};
 pub use world::World;
 
