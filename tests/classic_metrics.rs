@@ -132,7 +132,7 @@ fn frictionless_tetrahedron_contacts_span_forces_only_with_inradius_one_third() 
         .into_iter()
         .flatten()
         .collect();
-    let hull = convex_hull(&wrenches);
+    let hull = convex_hull(&wrenches).unwrap();
     assert_eq!(hull.rank, 3);
     assert_eq!(hull.facets.len(), 4);
     for f in &hull.facets {
@@ -179,7 +179,7 @@ fn the_l_infinity_space_matches_the_minkowski_sum_of_every_combination() {
         sums = next;
     }
     assert_eq!(sums.len(), 125);
-    let direct = convex_hull(&sums);
+    let direct = convex_hull(&sums).unwrap();
     let e = epsilon(&p, &unit_reference(), WrenchNorm::LInf).unwrap();
     let four = problem(inward(&tetrahedron(), 0.6), 4);
     let e4 = epsilon(&four, &unit_reference(), WrenchNorm::LInf).unwrap();
@@ -195,7 +195,7 @@ fn the_l_infinity_space_matches_the_minkowski_sum_of_every_combination() {
         }
         all = next;
     }
-    let brute = convex_hull(&all);
+    let brute = convex_hull(&all).unwrap();
     assert!((v.value - brute.volume()).abs() < 1e-9 * brute.volume());
     let origin = brute.local(&Vector6::zeros());
     let direct_eps = brute

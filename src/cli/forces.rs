@@ -16,6 +16,7 @@ use tendongrasp::numbers::Quantity;
 use tendongrasp::report::{bar_chart_svg, BarSeries};
 
 #[derive(Debug, Args)]
+#[command(group(clap::ArgGroup::new("grasps").required(true).args(["grasp"])))]
 pub struct ForcesArgs {
     #[command(flatten)]
     input: GraspInput,
@@ -44,7 +45,7 @@ fn forces(q: &Quality) -> Vec<Option<f64>> {
 pub fn run(args: ForcesArgs) -> anyhow::Result<()> {
     flags::positive("--normal-force", args.normal_force, Quantity::Force)?;
     if let Some(plot) = &args.plot {
-        check_output(plot, &[("--grasp", &args.input.grasp)], args.force)?;
+        check_output(plot, &[("--grasp", args.input.path()?)], args.force)?;
     }
     let LoadedGrasp {
         scene,
@@ -52,7 +53,7 @@ pub fn run(args: ForcesArgs) -> anyhow::Result<()> {
         settings,
         ..
     } = args.input.load()?;
-    let path = &args.input.grasp;
+    let path = args.input.path()?;
     if contacts.is_empty() {
         anyhow::bail!(
             "{}: the hand does not touch the object: no contacts within the tolerance (--tolerance)",

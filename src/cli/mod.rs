@@ -1,5 +1,6 @@
 //! Command-line arguments and dispatch.
 
+mod batch;
 mod doing;
 mod fit;
 mod flags;

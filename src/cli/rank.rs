@@ -130,7 +130,7 @@ pub fn run(args: RankArgs) -> anyhow::Result<()> {
     let mut pairs = Vec::new();
     for a in 0..metrics.len() {
         for b in a + 1..metrics.len() {
-            pairs.push((a, b, kendall_tau(&rank[a], &rank[b])));
+            pairs.push(agreement(&values[a], &values[b], args.moves));
         }
     }
     let cell = |v: Option<f64>| v.map_or("-".to_string(), |x| format!("{x:.6}"));
@@ -149,11 +149,12 @@ pub fn run(args: RankArgs) -> anyhow::Result<()> {
                 v
             })
             .collect();
-        let agreement: Vec<Value> = pairs
-            .iter()
-            .map(|&(a, b, tau)| {
-                let moves: Vec<Value> = largest_moves(&rank[a], &rank[b], args.moves)
-                    .into_iter()
+        let agreement: Vec<Value> = pair_names(metrics.len())
+            .zip(&pairs)
+            .map(|((a, b), p)| {
+                let moves: Vec<Value> = p
+                    .moves
+                    .iter()
                     .map(|m| {
                         json!({
                             "grasp": entries[m.index].label,
@@ -163,7 +164,7 @@ pub fn run(args: RankArgs) -> anyhow::Result<()> {
                         })
                     })
                     .collect();
-                json!({ "metrics": [metrics[a].name(), metrics[b].name()], "kendall_tau": tau, "moves": moves })
+                json!({ "metrics": [metrics[a].name(), metrics[b].name()], "kendall_tau": p.tau, "grasps": p.grasps, "moves": moves })
             })
             .collect();
         println!(
@@ -207,18 +208,20 @@ pub fn run(args: RankArgs) -> anyhow::Result<()> {
         }
         println!("{line}");
     }
-    for &(a, b, tau) in &pairs {
-        let tau = tau.map_or("undefined (a constant ranking)".to_string(), |t| {
-            format!("{t:.3}")
-        });
-        println!(
-            "\nKendall's τ_b of {} and {}: {tau}",
-            metrics[a].name(),
-            metrics[b].name()
+    for ((a, b), p) in pair_names(metrics.len()).zip(&pairs) {
+        let tau = p.tau.map_or(
+            "undefined (fewer than two grasps with both values, or a constant ranking)".to_string(),
+            |t| format!("{t:.3}"),
         );
-        for m in largest_moves(&rank[a], &rank[b], args.moves) {
+        println!(
+            "\nKendall's τ_b of {} and {} over the {} grasps with both: {tau}",
+            metrics[a].name(),
+            metrics[b].name(),
+            p.grasps
+        );
+        for m in &p.moves {
             println!(
-                "  {}: rank {} → {} ({} {}, {} {})",
+                "  {}: rank {} → {} among them ({} {}, {} {})",
                 entries[m.index].label,
                 m.from,
                 m.to,
@@ -230,4 +233,37 @@ pub fn run(args: RankArgs) -> anyhow::Result<()> {
         }
     }
     Ok(())
+}
+
+/// The agreement of two metrics over the grasps that have both values: Kendall's τ_b and the
+/// largest rank moves (ranks among those grasps, grasp indices of the whole set).
+struct Agreement {
+    grasps: usize,
+    tau: Option<f64>,
+    moves: Vec<tendongrasp::rank::Move>,
+}
+
+fn agreement(a: &[Option<f64>], b: &[Option<f64>], count: usize) -> Agreement {
+    let both: Vec<usize> = (0..a.len())
+        .filter(|&g| a[g].is_some() && b[g].is_some())
+        .collect();
+    let pick = |v: &[Option<f64>]| both.iter().map(|&g| v[g]).collect::<Vec<_>>();
+    let (ra, rb) = (ranks(&pick(a)), ranks(&pick(b)));
+    let moves = largest_moves(&ra, &rb, count)
+        .into_iter()
+        .map(|mut m| {
+            m.index = both[m.index];
+            m
+        })
+        .collect();
+    Agreement {
+        grasps: both.len(),
+        tau: kendall_tau(&ra, &rb),
+        moves,
+    }
+}
+
+/// The pairs `(a, b)`, `a < b`, of `n` metrics in order.
+fn pair_names(n: usize) -> impl Iterator<Item = (usize, usize)> {
+    (0..n).flat_map(move |a| (a + 1..n).map(move |b| (a, b)))
 }

@@ -1,6 +1,7 @@
 //! `tendongrasp score --grasp G.json --task T.toml [--hand H] [--object O] [--metrics LIST]
 //! [--torque-scaling graspit|dexnet|q1] [--explain] [--json]`.
 
+use super::batch::{self, BatchArgs};
 use super::passive::PassiveArgs;
 use super::solve::{describe, table};
 use super::{flags, scale_warning, ScaleSetting};
@@ -24,18 +25,18 @@ use tendongrasp::task::Task;
 pub struct GraspInput {
     /// The grasp file (JSON).
     #[arg(long)]
-    pub grasp: PathBuf,
+    pub grasp: Option<PathBuf>,
     /// Use this hand file instead of the grasp's.
     #[arg(long)]
-    hand: Option<PathBuf>,
+    pub hand: Option<PathBuf>,
     /// Use this object file instead of the grasp's.
     #[arg(long)]
-    object: Option<PathBuf>,
+    pub object: Option<PathBuf>,
     /// Contact detection tolerance (m): geoms this close to the object touch it.
     #[arg(long, default_value_t = DEFAULT_CONTACT_TOLERANCE)]
-    tolerance: f64,
+    pub tolerance: f64,
     #[command(flatten)]
-    passive: PassiveArgs,
+    pub passive: PassiveArgs,
 }
 
 /// A grasp read by a command: the file, its scene, its contacts and the metric settings (the
@@ -48,9 +49,17 @@ pub struct LoadedGrasp {
 }
 
 impl GraspInput {
+    /// The grasp file (`--grasp`; an argument group of each command makes it required where
+    /// nothing replaces it).
+    pub fn path(&self) -> anyhow::Result<&Path> {
+        self.grasp
+            .as_deref()
+            .ok_or_else(|| anyhow::anyhow!("--grasp FILE is required"))
+    }
+
     /// The grasp file, its scene, its contacts (explicit or detected) and its settings.
     pub fn load(&self) -> anyhow::Result<LoadedGrasp> {
-        let path = &self.grasp;
+        let path = self.path()?;
         flags::non_negative("--tolerance", self.tolerance, Quantity::Length)?;
         let grasp = GraspFile::read(path)?;
         let scene = Scene::load(path, &grasp, self.hand.as_deref(), self.object.as_deref())?;
@@ -83,21 +92,24 @@ impl GraspInput {
 }
 
 #[derive(Debug, Args)]
+#[command(group(clap::ArgGroup::new("grasps").required(true).args(["grasp", "batch"])))]
 pub struct ScoreArgs {
     #[command(flatten)]
     input: GraspInput,
+    #[command(flatten)]
+    batch: BatchArgs,
     /// The task: a TOML file or a preset (support, push_down, axes, sphere); default: the grasp
     /// file's `task`.
     #[arg(long)]
     task: Option<String>,
     /// Print JSON (the `solve` result plus `contacts` and `penetration`).
-    #[arg(long)]
+    #[arg(long, conflicts_with = "batch")]
     json: bool,
     #[command(flatten)]
     metrics: MetricArgs,
     /// For each limiting task wrench: the saturated actuators, the contacts at their limits,
     /// the loaded passive constraints and dα per newton of each binding actuator's force.
-    #[arg(long)]
+    #[arg(long, conflicts_with = "batch")]
     explain: bool,
 }
 
@@ -157,13 +169,16 @@ pub fn metrics_text(values: &[MetricValue]) -> String {
 
 pub fn run(args: ScoreArgs) -> anyhow::Result<()> {
     let (names, classic) = args.metrics.resolve()?;
+    if args.batch.batch.is_some() {
+        return batch::run(&args.batch, &args.input, args.task.as_deref(), names, classic);
+    }
     let LoadedGrasp {
         grasp,
         scene,
         contacts,
         settings,
     } = args.input.load()?;
-    let path = &args.input.grasp;
+    let path = args.input.path()?;
     let task_spec = match (&args.task, &grasp.task) {
         (Some(t), _) => t.clone(),
         (None, Some(t)) => {

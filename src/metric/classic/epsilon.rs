@@ -26,11 +26,16 @@ pub enum WrenchNorm {
     LInf,
 }
 
-/// Most points whose hull an L∞ step computes (a partial sum's vertices times a contact's
-/// wrenches plus one): beyond it the Minkowski sum is too large to build exactly. The sum's
-/// facets grow fast with the contacts: measured, 3 contacts with 8-sided pyramids make
-/// 52 000 facets (1.3 s), 4 contacts 367 000 (7 s, 5 949 candidates at the last step); 5
-/// or more contacts with 8-sided pyramids exceed the limit (an error that says so).
+/// Most combinations `Π_j (m_j + 1)` of the contacts' wrenches (each contact's `m_j` edges or
+/// none) whose Minkowski sum the L∞ space is built from: beyond it the sum is too large to
+/// build exactly. Its facets grow fast with the contacts: measured, 3 contacts with 8-sided
+/// pyramids (729 combinations) make 52 000 facets (1.3 s), 4 contacts (6 561 combinations)
+/// 367 000 (7 s); so 4 or more contacts with 8-sided pyramids (3 contacts with up to
+/// 9-sided ones, 4 with 4-sided ones) are refused before any work, with an error that says so.
+pub const MAX_LINF_COMBINATIONS: usize = 1_000;
+
+/// Most points whose hull one L∞ step computes (a partial sum's vertices times a contact's
+/// wrenches plus one).
 pub const MAX_LINF_CANDIDATES: usize = 6_000;
 
 /// ε of one grasp wrench space.
@@ -55,6 +60,10 @@ pub struct Epsilon {
     pub volume: f64,
 }
 
+fn hull_error(e: super::hull::HullError) -> MetricError {
+    MetricError::invalid("contacts", e.to_string())
+}
+
 /// The grasp wrench space's hull for `norm` (see the module's documentation).
 pub(super) fn wrench_space_hull(
     wrenches: &[Vec<Vector6<f64>>],
@@ -63,9 +72,22 @@ pub(super) fn wrench_space_hull(
     match norm {
         WrenchNorm::L1 => {
             let points: Vec<Vector6<f64>> = wrenches.iter().flatten().copied().collect();
-            Ok((convex_hull(&points), points))
+            Ok((convex_hull(&points).map_err(hull_error)?, points))
         }
         WrenchNorm::LInf => {
+            let combinations = wrenches
+                .iter()
+                .map(|w| (w.len() + 1) as f64)
+                .product::<f64>();
+            if combinations > MAX_LINF_COMBINATIONS as f64 {
+                return Err(MetricError::invalid(
+                    "contacts",
+                    format!(
+                        "the L∞ grasp wrench space of {} contacts is the Minkowski sum of {combinations:.3e} combinations of their wrenches, more than {MAX_LINF_COMBINATIONS} (3 contacts with 8-sided pyramids): use epsilon-l1, or fewer pyramid sides (metric.pyramid_sides)",
+                        wrenches.len()
+                    ),
+                ));
+            }
             let mut sum = vec![Vector6::zeros()];
             for (j, w) in wrenches.iter().enumerate() {
                 let candidates = sum.len() * (w.len() + 1);
@@ -83,10 +105,10 @@ pub(super) fn wrench_space_hull(
                     next.push(*v);
                     next.extend(w.iter().map(|x| v + x));
                 }
-                let hull = convex_hull(&next);
+                let hull = convex_hull(&next).map_err(hull_error)?;
                 sum = hull.vertices.iter().map(|&i| next[i]).collect();
             }
-            Ok((convex_hull(&sum), sum))
+            Ok((convex_hull(&sum).map_err(hull_error)?, sum))
         }
     }
 }

@@ -16,6 +16,8 @@
 //! facet's `(k−1)`-volume as the product of the orthogonalised edge lengths over `(k−1)!`.
 
 use nalgebra::{Matrix6, SymmetricEigen, Vector6};
+use rand::{RngExt, SeedableRng};
+use rand_chacha::ChaCha8Rng;
 use std::collections::HashMap;
 
 /// Largest dimension of a hull.
@@ -83,7 +85,7 @@ impl Hull {
 
 /// The convex hull of `points` (full 6-D coordinates; fewer dimensions are zero-padded by the
 /// caller). See the module's documentation.
-pub fn convex_hull(points: &[Vector6<f64>]) -> Hull {
+pub fn convex_hull(points: &[Vector6<f64>]) -> Result<Hull, HullError> {
     let n = points.len();
     let origin = if n == 0 {
         Vector6::zeros()
@@ -143,12 +145,57 @@ pub fn convex_hull(points: &[Vector6<f64>]) -> Hull {
             hull.vertices.sort_unstable();
         }
         _ => {
-            let (facets, vertices) = quickhull(&local, rank, tolerance);
+            let (facets, vertices) = joggled_quickhull(&local, rank, tolerance, extent)?;
             hull.facets = facets;
             hull.vertices = vertices;
         }
     }
-    hull
+    Ok(hull)
+}
+
+/// Quickhull of the points as they are, else (when rounding broke its ridge structure, as
+/// exactly coplanar subsets of symmetric inputs can) of the points moved by a deterministic
+/// random joggle of 1e-9, then 1e-7, of their extent (qhull's `QJ`), which puts them in
+/// general position; the facets' offsets and volumes then carry that relative error.
+fn joggled_quickhull(
+    points: &[Coords],
+    k: usize,
+    tolerance: f64,
+    extent: f64,
+) -> Result<(Vec<Facet>, Vec<usize>), HullError> {
+    if let Ok(out) = quickhull(points, k, tolerance) {
+        return Ok(out);
+    }
+    let mut rng = ChaCha8Rng::seed_from_u64(1);
+    for size in [1e-9, 1e-7] {
+        let moved: Vec<Coords> = points
+            .iter()
+            .map(|p| {
+                let mut q = *p;
+                for c in q.iter_mut().take(k) {
+                    *c += extent * size * rng.random_range(-1.0..1.0);
+                }
+                q
+            })
+            .collect();
+        if let Ok(out) = quickhull(&moved, k, tolerance) {
+            return Ok(out);
+        }
+    }
+    Err(HullError {
+        points: points.len(),
+        dimension: k,
+    })
+}
+
+/// A hull that could not be built even with its points joggled (numerically degenerate).
+#[derive(Debug, Clone, PartialEq, Eq, thiserror::Error)]
+#[error("the convex hull of {points} points in {dimension} dimensions could not be built: the points are numerically degenerate even joggled by 1e-7 of their extent")]
+pub struct HullError {
+    /// Number of points.
+    pub points: usize,
+    /// Dimension of their span.
+    pub dimension: usize,
 }
 
 /// The indices of the smallest and largest coordinate `axis`.
@@ -227,7 +274,7 @@ fn make_facet(
     k: usize,
     interior: &Coords,
     factorial: f64,
-) -> Work {
+) -> Result<Work, Broken> {
     vertices[..k].sort_unstable();
     let v0 = &points[vertices[0] as usize];
     let mut edges: Vec<Coords> = (1..k)
@@ -242,25 +289,35 @@ fn make_facet(
         }
     }
     let norm = dot(&normal, &normal, k).sqrt();
-    for c in normal.iter_mut().take(k) {
-        *c /= norm.max(f64::MIN_POSITIVE);
+    if !(norm > 0.0 && norm.is_finite()) {
+        return Err(Broken);
     }
-    Work {
+    for c in normal.iter_mut().take(k) {
+        *c /= norm;
+    }
+    Ok(Work {
         vertices,
         offset: dot(&normal, v0, k),
         normal,
         area: base / factorial,
         outside: Vec::new(),
         alive: true,
-    }
+    })
 }
 
 fn distance(f: &Work, p: &Coords, k: usize) -> f64 {
     dot(&f.normal, p, k) - f.offset
 }
 
+/// A quickhull whose ridge structure rounding has broken.
+struct Broken;
+
 /// Quickhull of full-rank points in `k` dimensions: the facets and the vertex indices.
-fn quickhull(points: &[Coords], k: usize, tolerance: f64) -> (Vec<Facet>, Vec<usize>) {
+fn quickhull(
+    points: &[Coords],
+    k: usize,
+    tolerance: f64,
+) -> Result<(Vec<Facet>, Vec<usize>), Broken> {
     let factorial: f64 = (1..k).map(|i| i as f64).product();
     // The initial simplex: the farthest point from the first, then repeatedly the point
     // farthest from the affine span of those chosen.
@@ -293,7 +350,7 @@ fn quickhull(points: &[Coords], k: usize, tolerance: f64) -> (Vec<Facet>, Vec<us
         simplex.push(best.0);
     }
     if simplex.len() < k + 1 {
-        return (Vec::new(), simplex);
+        return Err(Broken);
     }
     let mut interior = [0.0; MAX_DIMENSION];
     for &i in &simplex {
@@ -303,12 +360,18 @@ fn quickhull(points: &[Coords], k: usize, tolerance: f64) -> (Vec<Facet>, Vec<us
     }
     let mut facets: Vec<Work> = Vec::new();
     let mut ridges: HashMap<Ridge, [u32; 2]> = HashMap::new();
+    // Links facet `f` to ridge `r`; a third facet on one ridge is a topology the rounding
+    // broke (a pinched horizon).
     let link = |ridges: &mut HashMap<Ridge, [u32; 2]>, r: Ridge, f: u32| {
         let e = ridges.entry(r).or_insert([u32::MAX; 2]);
         if e[0] == u32::MAX {
             e[0] = f;
-        } else {
+            Ok(())
+        } else if e[1] == u32::MAX {
             e[1] = f;
+            Ok(())
+        } else {
+            Err(Broken)
         }
     };
     for skip in 0..=k {
@@ -320,10 +383,10 @@ fn quickhull(points: &[Coords], k: usize, tolerance: f64) -> (Vec<Facet>, Vec<us
                 m += 1;
             }
         }
-        let f = make_facet(points, v, k, &interior, factorial);
+        let f = make_facet(points, v, k, &interior, factorial)?;
         let id = facets.len() as u32;
         for s in 0..k {
-            link(&mut ridges, ridge_of(&f.vertices, k, s), id);
+            link(&mut ridges, ridge_of(&f.vertices, k, s), id)?;
         }
         facets.push(f);
     }
@@ -357,9 +420,9 @@ fn quickhull(points: &[Coords], k: usize, tolerance: f64) -> (Vec<Facet>, Vec<us
             visible.push(g);
             for s in 0..k {
                 let r = ridge_of(&facets[g as usize].vertices, k, s);
-                let pair = ridges[&r];
+                let pair = *ridges.get(&r).ok_or(Broken)?;
                 let other = if pair[0] == g { pair[1] } else { pair[0] };
-                let o = &mut facets[other as usize];
+                let o = facets.get_mut(other as usize).ok_or(Broken)?;
                 if o.alive && distance(o, &p, k) > tolerance {
                     o.alive = false;
                     stack.push(other);
@@ -375,16 +438,16 @@ fn quickhull(points: &[Coords], k: usize, tolerance: f64) -> (Vec<Facet>, Vec<us
                     continue;
                 };
                 let other = if pair[0] == g { pair[1] } else { pair[0] };
-                if facets[other as usize].alive {
+                if facets.get(other as usize).ok_or(Broken)?.alive {
                     let mut v = r;
                     v[k - 1] = apex;
-                    let nf = make_facet(points, v, k, &interior, factorial);
+                    let nf = make_facet(points, v, k, &interior, factorial)?;
                     let id = facets.len() as u32;
                     ridges.insert(r, [other, id]);
                     for s2 in 0..k {
                         let r2 = ridge_of(&nf.vertices, k, s2);
                         if r2 != r {
-                            link(&mut ridges, r2, id);
+                            link(&mut ridges, r2, id)?;
                         }
                     }
                     facets.push(nf);
@@ -432,7 +495,7 @@ fn quickhull(points: &[Coords], k: usize, tolerance: f64) -> (Vec<Facet>, Vec<us
         .collect();
     vertices.sort_unstable();
     vertices.dedup();
-    (out, vertices)
+    Ok((out, vertices))
 }
 
 /// Puts point `i` in the outside set of the facet among `candidates` it lies farthest above
@@ -479,7 +542,7 @@ mod tests {
         }
         pts.push(v(&[0.5, 0.5, 0.5]));
         pts.push(v(&[0.5, 0.5, 1.0]));
-        let h = convex_hull(&pts);
+        let h = convex_hull(&pts).unwrap();
         assert_eq!(h.rank, 3);
         assert_eq!(h.vertices, (0..8).collect::<Vec<_>>());
         assert!((h.volume() - 1.0).abs() < 1e-12, "{}", h.volume());
@@ -497,7 +560,7 @@ mod tests {
                 pts.push(p);
             }
         }
-        let h = convex_hull(&pts);
+        let h = convex_hull(&pts).unwrap();
         assert_eq!(h.rank, 6);
         assert_eq!(h.facets.len(), 64);
         assert!((h.volume() - 64.0 / 720.0).abs() < 1e-12);
@@ -515,14 +578,14 @@ mod tests {
                 v(&[t.cos(), t.sin(), 0.0, 0.0, 2.0 * t.cos(), 0.0])
             })
             .collect();
-        let h = convex_hull(&pts);
+        let h = convex_hull(&pts).unwrap();
         assert_eq!(h.rank, 2);
         assert!(h.vertices.len() >= 3);
     }
 
     #[test]
     fn one_repeated_point_has_rank_zero() {
-        let h = convex_hull(&[v(&[1.0, 2.0]); 4]);
+        let h = convex_hull(&[v(&[1.0, 2.0]); 4]).unwrap();
         assert_eq!(h.rank, 0);
         assert_eq!(h.volume(), 0.0);
     }

@@ -13,7 +13,7 @@ mod volume;
 mod wrench_space;
 
 pub use ellipsoid::{force_ellipsoid, ForceEllipsoid};
-pub use epsilon::{epsilon, Epsilon, WrenchNorm, MAX_LINF_CANDIDATES};
+pub use epsilon::{epsilon, Epsilon, WrenchNorm, MAX_LINF_CANDIDATES, MAX_LINF_COMBINATIONS};
 pub use volume::{gws_volume, GwsVolume};
 pub use wrench_space::{
     contact_wrenches, support_function, TorqueReference, TorqueScaling, DEFAULT_TORQUE_SCALING,
