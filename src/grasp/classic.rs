@@ -14,7 +14,7 @@ use super::scene::Scene;
 use super::world::World;
 use super::GraspError;
 use crate::metric::classic::{
-    epsilon, force_ellipsoid, gws_volume, TorqueReference, TorqueScaling, WrenchNorm,
+    epsilon, force_ellipsoid, Epsilon, TorqueReference, TorqueScaling, WrenchNorm,
 };
 use crate::metric::{direction_solver, evaluate_quality, Backend};
 use serde_json::{json, Value};
@@ -192,6 +192,8 @@ pub fn metric_values(
     names: &[MetricName],
 ) -> Vec<MetricValue> {
     let reference = radii.reference(scene, score, classic.scaling);
+    // ε under L1 and the volume share one hull.
+    let mut l1: Option<Result<Epsilon, String>> = None;
     names
         .iter()
         .map(|&name| {
@@ -200,6 +202,16 @@ pub fn metric_values(
                 (Ok(r), _) => Some(*r),
                 (Err(e), _) => return failed(name, e.to_string()),
             };
+            if matches!(name, MetricName::EpsilonL1 | MetricName::Volume) {
+                let e = l1.get_or_insert_with(|| {
+                    let r = reference.expect("classic metrics have a reference");
+                    epsilon(&score.problem, &r, WrenchNorm::L1).map_err(|e| e.to_string())
+                });
+                return match e {
+                    Ok(e) => l1_value(name, e),
+                    Err(e) => failed(name, e.clone()),
+                };
+            }
             match one_metric(scene, score, settings, classic, name, reference) {
                 Ok(v) => v,
                 Err(e) => failed(name, e.to_string()),
@@ -242,39 +254,11 @@ fn one_metric(
                 details: json!({ "limiting_task": q.limiting_task, "normal_force": classic.normal_force }),
             }
         }
-        MetricName::EpsilonL1 | MetricName::EpsilonLinf => {
-            let norm = if name == MetricName::EpsilonL1 {
-                WrenchNorm::L1
-            } else {
-                WrenchNorm::LInf
-            };
-            let e = epsilon(&score.problem, &scaled()?, norm)?;
-            MetricValue {
-                name,
-                value: Some(e.value),
-                reason: e.reason.clone(),
-                details: json!({
-                    "rank": e.rank,
-                    "facets": e.facets,
-                    "vertices": e.vertices,
-                    "weakest_direction": e.weakest_direction.filter(|_| e.value > 0.0).map(|u| u.as_slice().to_vec()),
-                }),
-            }
-        }
-        MetricName::Volume => {
-            let v = gws_volume(&score.problem, &scaled()?, WrenchNorm::L1)?;
-            MetricValue {
-                name,
-                value: Some(v.value),
-                reason: (v.rank < 6).then(|| {
-                    format!(
-                        "the grasp wrench space spans {} of the 6 wrench dimensions",
-                        v.rank
-                    )
-                }),
-                details: json!({ "rank": v.rank }),
-            }
-        }
+        MetricName::EpsilonL1 | MetricName::Volume => unreachable!("shared with the L1 hull"),
+        MetricName::EpsilonLinf => l1_value(
+            name,
+            &epsilon(&score.problem, &scaled()?, WrenchNorm::LInf)?,
+        ),
         MetricName::Ellipsoid => {
             let e = force_ellipsoid(&score.problem, &scaled()?)?;
             MetricValue {
@@ -290,6 +274,34 @@ fn one_metric(
             }
         }
     })
+}
+
+/// The value of ε (L1 or L∞) or of the volume from an [`Epsilon`].
+fn l1_value(name: MetricName, e: &Epsilon) -> MetricValue {
+    if name == MetricName::Volume {
+        return MetricValue {
+            name,
+            value: Some(e.volume),
+            reason: (e.rank < 6).then(|| {
+                format!(
+                    "the grasp wrench space spans {} of the 6 wrench dimensions",
+                    e.rank
+                )
+            }),
+            details: json!({ "rank": e.rank }),
+        };
+    }
+    MetricValue {
+        name,
+        value: Some(e.value),
+        reason: e.reason.clone(),
+        details: json!({
+            "rank": e.rank,
+            "facets": e.facets,
+            "vertices": e.vertices,
+            "weakest_direction": e.weakest_direction.filter(|_| e.value > 0.0).map(|u| u.as_slice().to_vec()),
+        }),
+    }
 }
 
 /// The metrics as JSON: `{ "torque_scaling": { "name", "origin", "length" }, "normal_force",
