@@ -31,10 +31,15 @@ fn problem(contacts: Vec<Contact>, sides: usize) -> Problem {
 
 /// The vertices of a regular tetrahedron on the unit sphere.
 fn tetrahedron() -> Vec<Vector3<f64>> {
-    [[1.0, 1.0, 1.0], [1.0, -1.0, -1.0], [-1.0, 1.0, -1.0], [-1.0, -1.0, 1.0]]
-        .iter()
-        .map(|v| Vector3::from(*v) / 3f64.sqrt())
-        .collect()
+    [
+        [1.0, 1.0, 1.0],
+        [1.0, -1.0, -1.0],
+        [-1.0, 1.0, -1.0],
+        [-1.0, -1.0, 1.0],
+    ]
+    .iter()
+    .map(|v| Vector3::from(*v) / 3f64.sqrt())
+    .collect()
 }
 
 /// Contacts at `points` with normals to the origin, friction μ.
@@ -126,7 +131,12 @@ fn frictionless_tetrahedron_contacts_span_forces_only_with_inradius_one_third() 
     // regular tetrahedron of circumradius 1 whose inradius is 1/3 (the facet opposite −v_j
     // is at distance v_j·(−(−v_j))/3: the mean of the other three vertices is v_j/3).
     let contacts = inward(&tetrahedron(), 0.0);
-    let e = epsilon(&problem(contacts.clone(), 8), &unit_reference(), WrenchNorm::L1).unwrap();
+    let e = epsilon(
+        &problem(contacts.clone(), 8),
+        &unit_reference(),
+        WrenchNorm::L1,
+    )
+    .unwrap();
     assert_eq!((e.value, e.rank), (0.0, 3));
     let wrenches: Vec<Vector6<f64>> = contact_wrenches(&problem(contacts, 8), &unit_reference())
         .into_iter()
@@ -203,7 +213,11 @@ fn the_l_infinity_space_matches_the_minkowski_sum_of_every_combination() {
         .iter()
         .map(|f| f.offset - f.normal.dot(&origin))
         .fold(f64::INFINITY, f64::min);
-    assert!((e4.value - direct_eps).abs() < 1e-9, "{} vs {direct_eps}", e4.value);
+    assert!(
+        (e4.value - direct_eps).abs() < 1e-9,
+        "{} vs {direct_eps}",
+        e4.value
+    );
 }
 
 fn random_rotation(rng: &mut ChaCha8Rng) -> Rotation3<f64> {
@@ -255,7 +269,11 @@ fn epsilon_and_volume_are_invariant_under_rotation_and_l1_nests_in_l_infinity() 
         let l1 = epsilon(&p, &reference, WrenchNorm::L1).unwrap();
         let linf = epsilon(&p, &reference, WrenchNorm::LInf).unwrap();
         assert!(l1.value <= linf.value + 1e-12, "{l1:?} > {linf:?}");
-        assert_eq!(l1.value > 0.0, linf.value > 0.0, "the spaces are cones' sections alike");
+        assert_eq!(
+            l1.value > 0.0,
+            linf.value > 0.0,
+            "the spaces are cones' sections alike"
+        );
         if linf.value > 0.0 {
             closures += 1;
             continue;
@@ -281,9 +299,8 @@ fn support_minimum(
     samples: usize,
     rng: &mut ChaCha8Rng,
 ) -> f64 {
-    let random_unit = |rng: &mut ChaCha8Rng| {
-        Vector6::from_fn(|_, _| rng.random_range(-1.0f64..1.0)).normalize()
-    };
+    let random_unit =
+        |rng: &mut ChaCha8Rng| Vector6::from_fn(|_, _| rng.random_range(-1.0f64..1.0)).normalize();
     let mut best = f64::INFINITY;
     for _ in 0..samples {
         let mut u = random_unit(rng);
@@ -326,7 +343,10 @@ fn the_support_function_minimum_converges_to_epsilon_from_above() {
                 assert!(support_function(&wrenches, norm, &u) >= e - 1e-12);
             }
             // The nearest facet's normal attains it exactly.
-            let u = epsilon(&p, &reference, norm).unwrap().weakest_direction.unwrap();
+            let u = epsilon(&p, &reference, norm)
+                .unwrap()
+                .weakest_direction
+                .unwrap();
             assert!((support_function(&wrenches, norm, &u) - e).abs() < 1e-12);
             // More directions come closer, from above.
             let first = support_minimum(&wrenches, norm, 1, &mut rng);
@@ -346,7 +366,11 @@ fn the_support_function_minimum_converges_to_epsilon_from_above() {
 fn the_force_ellipsoid_of_a_square_jacobian_is_the_grasp_maps_singular_values() {
     // One contact, three joints whose Jacobian is the identity, actuators the identity with
     // reach 1: A = G, whose force rows are I and whose torque rows are [p]×/L.
-    let contacts = vec![Contact::point(Vector3::new(0.0, 0.0, 0.02), -Vector3::z(), 0.5)];
+    let contacts = vec![Contact::point(
+        Vector3::new(0.0, 0.0, 0.02),
+        -Vector3::z(),
+        0.5,
+    )];
     let transmission = tendongrasp::metric::Transmission {
         jacobian: DMatrix::identity(3, 3),
         actuation: tendongrasp::metric::Actuation {
@@ -362,7 +386,14 @@ fn the_force_ellipsoid_of_a_square_jacobian_is_the_grasp_maps_singular_values() 
         Some(transmission),
     )
     .unwrap();
-    let e = force_ellipsoid(&p, &TorqueReference { origin: Vector3::zeros(), length: 0.02 }).unwrap();
+    let e = force_ellipsoid(
+        &p,
+        &TorqueReference {
+            origin: Vector3::zeros(),
+            length: 0.02,
+        },
+    )
+    .unwrap();
     // A = 2 [I; [z]×]: singular values 2√2 (x, y: a force and its torque) twice, 2 (z), then 0.
     let expected = [2.0 * 2f64.sqrt(), 2.0 * 2f64.sqrt(), 2.0, 0.0, 0.0, 0.0];
     for (a, b) in e.semi_axes.iter().zip(expected) {
@@ -371,7 +402,13 @@ fn the_force_ellipsoid_of_a_square_jacobian_is_the_grasp_maps_singular_values() 
     assert_eq!(e.smallest(), 0.0);
     // A whole random hand has six non-zero semi-axes.
     let hand = random_hand_problem(InstanceSize::WHOLE_HAND, FrictionModel::default(), 3);
-    let e = force_ellipsoid(&hand, &TorqueReference { origin: Vector3::zeros(), length: 0.04 })
-        .unwrap();
+    let e = force_ellipsoid(
+        &hand,
+        &TorqueReference {
+            origin: Vector3::zeros(),
+            length: 0.04,
+        },
+    )
+    .unwrap();
     assert!(e.smallest() > 0.0 && e.semi_axes[0] >= e.semi_axes[5]);
 }

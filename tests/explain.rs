@@ -58,7 +58,10 @@ fn bound_sensitivities_equal_finite_differences_of_a_one_percent_raise() {
                     (tiny - du).abs() <= 1e-4 * du.abs().max(1.0),
                     "seed {seed} actuator {a}: dual {du} vs derivative {tiny}"
                 );
-                assert!(one <= du + tol, "seed {seed} actuator {a}: {one} > dual {du}");
+                assert!(
+                    one <= du + tol,
+                    "seed {seed} actuator {a}: {one} > dual {du}"
+                );
                 if *du > tol {
                     binding += 1;
                     if (half - one).abs() <= 1e-6 * du {
@@ -72,12 +75,19 @@ fn bound_sensitivities_equal_finite_differences_of_a_one_percent_raise() {
             }
         }
     }
-    assert!(binding >= 8 && linear >= binding / 2, "{binding} binding, {linear} linear");
+    assert!(
+        binding >= 8 && linear >= binding / 2,
+        "{binding} binding, {linear} linear"
+    );
 }
 
 fn limits(args: &[&str]) -> serde_json::Value {
     let out = tendongrasp(args);
-    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
     let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
     v["limits"].clone()
 }
@@ -86,7 +96,8 @@ fn limits(args: &[&str]) -> serde_json::Value {
 fn an_actuators_sensitivity_equals_the_change_of_alpha_when_its_forcerange_grows_one_percent() {
     let dir = scratch_folder("explain");
     let hand = std::fs::read_to_string("hands/shadow_hand.xml").unwrap();
-    let grasp = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("grasps/shadow_pinch_bottle.json");
+    let grasp =
+        std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("grasps/shadow_pinch_bottle.json");
     let grasp = grasp.to_str().unwrap();
     let base = limits(&["forces", "--grasp", grasp, "--explain", "--json"]);
     let mut checked = 0;
@@ -107,7 +118,13 @@ fn an_actuators_sensitivity_equals_the_change_of_alpha_when_its_forcerange_grows
             let edited = format!("{}{}{}", &hand[..range], scaled.join(" "), &hand[end..]);
             let path = write_file(&dir, &format!("{name}.xml"), edited);
             let raised = limits(&[
-                "forces", "--grasp", grasp, "--hand", path.to_str().unwrap(), "--explain", "--json",
+                "forces",
+                "--grasp",
+                grasp,
+                "--hand",
+                path.to_str().unwrap(),
+                "--explain",
+                "--json",
             ]);
             let same = raised
                 .as_array()

@@ -35,7 +35,9 @@ fn kendall_tau_equals_a_direct_count_on_random_rankings_with_ties() {
         let n = rng.random_range(2..60);
         let levels = rng.random_range(1..8);
         let x: Vec<f64> = (0..n).map(|_| rng.random_range(0..levels) as f64).collect();
-        let y: Vec<f64> = (0..n).map(|_| rng.random_range(0..levels + 3) as f64).collect();
+        let y: Vec<f64> = (0..n)
+            .map(|_| rng.random_range(0..levels + 3) as f64)
+            .collect();
         match (kendall_tau(&x, &y), direct_tau(&x, &y)) {
             (Some(a), Some(b)) => assert!((a - b).abs() < 1e-12, "trial {trial}: {a} vs {b}"),
             (a, b) => assert_eq!(a, b, "trial {trial}"),
@@ -70,21 +72,102 @@ fn rank_orders_a_list_of_grasp_files_and_reports_kendall_tau() {
     let list = serde_json::json!([v, other, "missing.json"]);
     let path = write_file(&dir, "set.json", list.to_string());
     let out = tendongrasp(&[
-        "rank", path.to_str().unwrap(), "--by", "tendon", "--also", "abstract", "--also", "ellipsoid", "--json",
+        "rank",
+        path.to_str().unwrap(),
+        "--by",
+        "tendon",
+        "--also",
+        "abstract",
+        "--also",
+        "ellipsoid",
+        "--json",
     ]);
-    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
     let r: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
     let grasps = r["grasps"].as_array().unwrap();
     assert_eq!(grasps.len(), 3);
     // μ = 0.8 beats μ = 0.5 under Q; the missing file ranks last with its error.
     assert_eq!(grasps[0]["index"], 0);
     assert_eq!(grasps[2]["index"], 2);
-    assert!(grasps[2]["error"].as_str().unwrap().contains("missing.json"));
+    assert!(grasps[2]["error"]
+        .as_str()
+        .unwrap()
+        .contains("missing.json"));
     let pairs = r["agreement"].as_array().unwrap();
     assert_eq!(pairs.len(), 3);
-    assert_eq!(pairs[0]["metrics"], serde_json::json!(["tendon", "abstract"]));
+    assert_eq!(
+        pairs[0]["metrics"],
+        serde_json::json!(["tendon", "abstract"])
+    );
     assert!(pairs[0]["kendall_tau"].as_f64().is_some());
     let bad = tendongrasp(&["rank", path.to_str().unwrap(), "--by", "epsilon"]);
     assert!(!bad.status.success());
     assert!(String::from_utf8_lossy(&bad.stderr).contains("unknown metric `epsilon`"));
+}
+
+#[test]
+fn batch_scoring_writes_one_line_per_grasp_in_order_and_reports_failures_on_their_line() {
+    let dir = scratch_folder("batch");
+    let root = env!("CARGO_MANIFEST_DIR");
+    let grasp = std::fs::read_to_string(format!("{root}/grasps/shadow_pinch_bottle.json")).unwrap();
+    let mut v: serde_json::Value = serde_json::from_str(&grasp).unwrap();
+    v["hand"] = serde_json::json!(format!("{root}/hands/shadow_hand.xml"));
+    v["object"] = serde_json::json!(format!("{root}/objects/bottle.obj"));
+    v["task"] = serde_json::json!("support");
+    let mut weaker = v.clone();
+    weaker["metric"]["friction"] = serde_json::json!(0.5);
+    let lines = format!("{v}\n{{\"hand\": 3}}\n\n{weaker}\n");
+    let set = write_file(&dir, "set.jsonl", lines);
+    let out = dir.join("scores.jsonl");
+    let run = |extra: &[&str]| {
+        let mut args = vec![
+            "score",
+            "--batch",
+            set.to_str().unwrap(),
+            "--metrics",
+            "tendon,abstract,epsilon-l1",
+            "--out",
+            out.to_str().unwrap(),
+        ];
+        args.extend_from_slice(extra);
+        tendongrasp(&args)
+    };
+    let first = run(&[]);
+    assert!(
+        first.status.success(),
+        "{}",
+        String::from_utf8_lossy(&first.stderr)
+    );
+    let text = std::fs::read_to_string(&out).unwrap();
+    let rows: Vec<serde_json::Value> = text
+        .lines()
+        .map(|l| serde_json::from_str(l).unwrap())
+        .collect();
+    assert_eq!(rows.len(), 3);
+    assert_eq!(rows[0]["index"], 0);
+    assert!(rows[1]["error"].as_str().unwrap().contains("hand"));
+    assert!(rows[1]["grasp"].as_str().unwrap().ends_with("set.jsonl:2"));
+    assert!(rows[2]["grasp"].as_str().unwrap().ends_with("set.jsonl:4"));
+    // The same numbers as `score --json` on the single grasp file.
+    let single = tendongrasp(&[
+        "score",
+        "--grasp",
+        &format!("{root}/grasps/shadow_pinch_bottle.json"),
+        "--task",
+        "support",
+        "--json",
+    ]);
+    let single: serde_json::Value = serde_json::from_slice(&single.stdout).unwrap();
+    let q = rows[0]["metrics"]["tendon"]["value"].as_f64().unwrap();
+    assert!((q - single["quality"].as_f64().unwrap()).abs() < 1e-9);
+    assert_eq!(rows[0]["metrics"]["epsilon-l1"]["value"], 0.0);
+    assert!(rows[2]["metrics"]["tendon"]["value"].as_f64().unwrap() < q);
+    // An existing output is kept without --force.
+    let again = run(&[]);
+    assert!(!again.status.success());
+    assert!(run(&["--force"]).status.success());
 }

@@ -24,7 +24,12 @@ use tendongrasp::task::Task;
 pub struct BatchArgs {
     /// Score every grasp of this set (a synthesis output, an array of grasps or grasp-file
     /// paths, or JSON lines of grasps) instead of one `--grasp`.
-    #[arg(long, value_name = "GRASPS", conflicts_with = "grasp", requires = "out")]
+    #[arg(
+        long,
+        value_name = "GRASPS",
+        conflicts_with = "grasp",
+        requires = "out"
+    )]
     pub batch: Option<PathBuf>,
     /// Where `--batch` writes its JSON lines.
     #[arg(long, value_name = "SCORES.jsonl")]

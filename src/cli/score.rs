@@ -170,7 +170,13 @@ pub fn metrics_text(values: &[MetricValue]) -> String {
 pub fn run(args: ScoreArgs) -> anyhow::Result<()> {
     let (names, classic) = args.metrics.resolve()?;
     if args.batch.batch.is_some() {
-        return batch::run(&args.batch, &args.input, args.task.as_deref(), names, classic);
+        return batch::run(
+            &args.batch,
+            &args.input,
+            args.task.as_deref(),
+            names,
+            classic,
+        );
     }
     let LoadedGrasp {
         grasp,

@@ -70,7 +70,10 @@ impl MetricName {
                 .find(|m| m.name() == item)
                 .ok_or_else(|| {
                     let known: Vec<&str> = MetricName::ALL.iter().map(|m| m.name()).collect();
-                    format!("unknown metric `{item}`: the metrics are {}", known.join(", "))
+                    format!(
+                        "unknown metric `{item}`: the metrics are {}",
+                        known.join(", ")
+                    )
                 })?;
             if !out.contains(&m) {
                 out.push(m);
@@ -233,9 +236,8 @@ fn one_metric(
         None => Some("no task wrench is optimal, or one is infeasible or failed".to_string()),
     };
     // `metric_values` gives the classic metrics their reference.
-    let scaled = || {
-        reference.ok_or_else(|| GraspError::invalid("torque_scaling", "no torque reference"))
-    };
+    let scaled =
+        || reference.ok_or_else(|| GraspError::invalid("torque_scaling", "no torque reference"));
     Ok(match name {
         MetricName::Tendon => MetricValue {
             name,

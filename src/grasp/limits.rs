@@ -97,7 +97,11 @@ impl DirectionLimits {
             _ => format!("{} and {}", v[..v.len() - 1].join(", "), v[v.len() - 1]),
         };
         if !self.saturated.is_empty() {
-            let verb = if self.saturated.len() == 1 { "saturates" } else { "saturate" };
+            let verb = if self.saturated.len() == 1 {
+                "saturates"
+            } else {
+                "saturate"
+            };
             parts.push(format!(
                 "{} {verb}",
                 names(self.saturated.iter().map(|s| s.actuator.clone()).collect())
@@ -212,7 +216,11 @@ pub fn direction_limits(
             });
         }
     }
-    sensitivities.sort_by(|a, b| b.alpha_per_newton.abs().total_cmp(&a.alpha_per_newton.abs()));
+    sensitivities.sort_by(|a, b| {
+        b.alpha_per_newton
+            .abs()
+            .total_cmp(&a.alpha_per_newton.abs())
+    });
     let mut friction_limited = Vec::new();
     let mut normal_limited = Vec::new();
     let mut unloaded = Vec::new();

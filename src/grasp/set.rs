@@ -228,7 +228,11 @@ pub fn score_set(
         .map(|(entry, key)| {
             let result = (|| {
                 let grasp = entry.grasp.as_ref().map_err(Clone::clone)?;
-                let key = key.as_ref().expect("parsed").as_ref().map_err(Clone::clone)?;
+                let key = key
+                    .as_ref()
+                    .expect("parsed")
+                    .as_ref()
+                    .map_err(Clone::clone)?;
                 let (world, radii) = worlds
                     .iter()
                     .find(|(k, _)| k == key)
@@ -268,8 +272,7 @@ fn score_one(
             } else {
                 t.clone()
             };
-            own_task = Task::load(&spec)
-                .map_err(|e| GraspError::invalid("task", e.to_string()))?;
+            own_task = Task::load(&spec).map_err(|e| GraspError::invalid("task", e.to_string()))?;
             &own_task
         }
         (None, None) => {

@@ -18,8 +18,8 @@
 //! for many directions; [`evaluate_quality`] runs the task ([`evaluate_quality_into`] reuses
 //! the result's buffers, for searches).
 
-pub mod classic;
 mod clarabel_backend;
+pub mod classic;
 mod contact;
 mod error;
 mod friction;

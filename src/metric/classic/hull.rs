@@ -464,14 +464,7 @@ fn quickhull(
         for r in orphans {
             if r != apex {
                 let q = points[r as usize];
-                assign(
-                    &mut facets,
-                    first_new..end,
-                    r,
-                    &q,
-                    k,
-                    tolerance,
-                );
+                assign(&mut facets, first_new..end, r, &q, k, tolerance);
             }
         }
         pending.extend(first_new..facets.len() as u32);

@@ -68,8 +68,7 @@ impl TorqueScaling {
             return None;
         }
         let mean = points.iter().sum::<Vector3<f64>>() / points.len() as f64;
-        let radius =
-            points.iter().map(|p| (p - mean).norm()).sum::<f64>() / points.len() as f64;
+        let radius = points.iter().map(|p| (p - mean).norm()).sum::<f64>() / points.len() as f64;
         (radius > 0.0).then_some(TorqueReference {
             origin: mean,
             length: radius,
