@@ -147,6 +147,9 @@ pub struct SetScore {
 /// The key of a world: hand file, object file, scale and object pose.
 type WorldKey = (PathBuf, PathBuf, u64, [u64; 7]);
 
+/// A loaded world with its object's radii, or why it could not be loaded.
+type LoadedWorld = Result<(Arc<World>, ObjectRadii), String>;
+
 fn world_key(
     entry: &GraspEntry,
     grasp: &GraspFile,
@@ -195,7 +198,7 @@ pub fn score_set(
     done: &(dyn Fn() + Sync),
 ) -> Vec<Result<SetScore, String>> {
     // The worlds, each loaded once, before the parallel part.
-    let mut worlds: Vec<(WorldKey, Result<(Arc<World>, ObjectRadii), String>)> = Vec::new();
+    let mut worlds: Vec<(WorldKey, LoadedWorld)> = Vec::new();
     let keys: Vec<Option<Result<WorldKey, String>>> = entries
         .iter()
         .map(|e| e.grasp.as_ref().ok().map(|g| world_key(e, g, options)))

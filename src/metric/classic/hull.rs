@@ -225,17 +225,19 @@ fn dot(a: &Coords, b: &Coords, k: usize) -> f64 {
 fn orthonormalise(vectors: &mut [Coords], k: usize) -> f64 {
     let mut volume = 1.0;
     for i in 0..vectors.len() {
-        for j in 0..i {
-            let d = dot(&vectors[i], &vectors[j], k);
-            for c in 0..k {
-                vectors[i][c] -= d * vectors[j][c];
+        let (done, rest) = vectors.split_at_mut(i);
+        let v = &mut rest[0];
+        for e in done.iter() {
+            let d = dot(v, e, k);
+            for (x, y) in v.iter_mut().zip(e).take(k) {
+                *x -= d * y;
             }
         }
-        let norm = dot(&vectors[i], &vectors[i], k).sqrt();
+        let norm = dot(v, v, k).sqrt();
         volume *= norm;
         if norm > 0.0 {
-            for c in 0..k {
-                vectors[i][c] /= norm;
+            for x in v.iter_mut().take(k) {
+                *x /= norm;
             }
         }
     }
