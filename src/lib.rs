@@ -33,6 +33,7 @@ pub mod metric;
 pub mod numbers;
 pub mod object;
 pub mod paper;
+pub mod rank;
 pub mod report;
 pub mod search;
 pub mod task;

@@ -1,4 +1,4 @@
-//! `tendongrasp forces --grasp G.json [--plot forces.svg]`.
+//! `tendongrasp forces --grasp G.json [--plot forces.svg] [--explain] [--json]`.
 
 use super::flags;
 use super::score::{GraspInput, LoadedGrasp};
@@ -8,13 +8,15 @@ use serde_json::json;
 use std::path::PathBuf;
 use tendongrasp::format::{check_output, write_atomic};
 use tendongrasp::grasp::{
-    abstract_problem, explain_zero, extreme_forces, force_axes_task, score, FORCE_AXES,
+    abstract_problem, direction_limits, explain_zero, extreme_forces, force_axes_task, score,
+    FORCE_AXES,
 };
 use tendongrasp::metric::Quality;
 use tendongrasp::numbers::Quantity;
 use tendongrasp::report::{bar_chart_svg, BarSeries, ChartTitles};
 
 #[derive(Debug, Args)]
+#[command(group(clap::ArgGroup::new("grasps").required(true).args(["grasp"])))]
 pub struct ForcesArgs {
     #[command(flatten)]
     input: GraspInput,
@@ -30,6 +32,10 @@ pub struct ForcesArgs {
     /// Print JSON.
     #[arg(long)]
     json: bool,
+    /// For each axis: the saturated actuators, the contacts at their limits, the loaded
+    /// passive constraints and dα per newton of each binding actuator's force.
+    #[arg(long)]
+    explain: bool,
 }
 
 fn forces(q: &Quality) -> Vec<Option<f64>> {
@@ -39,7 +45,7 @@ fn forces(q: &Quality) -> Vec<Option<f64>> {
 pub fn run(args: ForcesArgs) -> anyhow::Result<()> {
     flags::positive("--normal-force", args.normal_force, Quantity::Force)?;
     if let Some(plot) = &args.plot {
-        check_output(plot, &[("--grasp", &args.input.grasp)], args.force)?;
+        check_output(plot, &[("--grasp", args.input.path()?)], args.force)?;
     }
     let LoadedGrasp {
         scene,
@@ -47,7 +53,7 @@ pub fn run(args: ForcesArgs) -> anyhow::Result<()> {
         settings,
         ..
     } = args.input.load()?;
-    let path = &args.input.grasp;
+    let path = args.input.path()?;
     if contacts.is_empty() {
         anyhow::bail!(
             "{}: the hand does not touch the object: no contacts within the tolerance (--tolerance)",
@@ -67,6 +73,14 @@ pub fn run(args: ForcesArgs) -> anyhow::Result<()> {
             explanations.push(e);
         }
     }
+    let mut limits = Vec::new();
+    if args.explain {
+        for (i, (label, _)) in FORCE_AXES.iter().enumerate() {
+            if let Some(l) = direction_limits(&scene, &scored, i, label).with_context(context)? {
+                limits.push(l);
+            }
+        }
+    }
     let hand = &scored.quality;
     let (h, a) = (forces(hand), forces(&abstract_model));
     let labels: Vec<String> = FORCE_AXES.iter().map(|(n, _)| n.to_string()).collect();
@@ -76,12 +90,11 @@ pub fn run(args: ForcesArgs) -> anyhow::Result<()> {
             .zip(h.iter().zip(&a))
             .map(|(l, (h, a))| json!({ "direction": l, "hand": h, "abstract": a }))
             .collect();
-        println!(
-            "{}",
-            serde_json::to_string_pretty(
-                &json!({ "frame": "object", "unit": "N", "normal_force": args.normal_force, "friction": settings.friction, "forces": rows, "explanations": explanations })
-            )?
-        );
+        let mut v = json!({ "frame": "object", "unit": "N", "normal_force": args.normal_force, "friction": settings.friction, "forces": rows, "explanations": explanations });
+        if args.explain {
+            v["limits"] = json!(limits);
+        }
+        println!("{}", serde_json::to_string_pretty(&v)?);
     } else {
         println!(
             "{}: extreme forces along the object's axes (N), {} contacts, μ = {}",
@@ -99,6 +112,9 @@ pub fn run(args: ForcesArgs) -> anyhow::Result<()> {
         }
         for e in &explanations {
             println!("why: {e}");
+        }
+        for l in &limits {
+            println!("{}", l.sentence());
         }
     }
     if let Some(plot) = &args.plot {

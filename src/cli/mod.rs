@@ -1,5 +1,6 @@
 //! Command-line arguments and dispatch.
 
+mod batch;
 mod doing;
 mod export;
 mod fit;
@@ -11,6 +12,7 @@ mod object;
 mod packages;
 mod paper;
 mod passive;
+mod rank;
 mod reach;
 mod render;
 mod score;
@@ -39,6 +41,8 @@ enum Command {
     /// The extreme forces a posed grasp can apply along the object's axes, against the abstract
     /// contact model.
     Forces(forces::ForcesArgs),
+    /// Rank a set of grasps by a metric and compare the ranking with other metrics'.
+    Rank(rank::RankArgs),
     /// Fit the hand's pads to targets on an object (inverse kinematics) and write the grasp.
     Fit(fit::FitArgs),
     /// Write a posed grasp for other tools: a MuJoCo scene that holds it, DexGraspBench's input.
@@ -74,6 +78,7 @@ pub fn run(cli: Cli) -> anyhow::Result<()> {
         Command::Forces(args) => forces::run(args),
         Command::Render(args) => render::run(args),
         Command::Paper(args) => paper::run(args),
+        Command::Rank(args) => rank::run(args),
     }
 }
 

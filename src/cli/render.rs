@@ -97,6 +97,7 @@ pub fn stem(path: &Path) -> String {
 }
 
 #[derive(Debug, Args)]
+#[command(group(clap::ArgGroup::new("grasps").required(true).args(["grasp"])))]
 pub struct RenderArgs {
     #[command(flatten)]
     input: GraspInput,
@@ -124,7 +125,8 @@ pub struct RenderArgs {
 
 pub fn run(args: RenderArgs) -> anyhow::Result<()> {
     let format = format_of("--out", &args.out)?;
-    let mut inputs: Vec<(&str, &Path)> = vec![("--grasp", &args.input.grasp)];
+    let path = args.input.path()?;
+    let mut inputs: Vec<(&str, &Path)> = vec![("--grasp", path)];
     if let Some(task) = args.task.as_deref().map(Path::new).filter(|t| t.is_file()) {
         inputs.push(("--task", task));
     }
@@ -135,7 +137,6 @@ pub fn run(args: RenderArgs) -> anyhow::Result<()> {
         contacts,
         settings,
     } = args.input.load()?;
-    let path = &args.input.grasp;
     let mut title = format!(
         "{}: {} on {}",
         path.display(),

@@ -1,5 +1,7 @@
-//! `tendongrasp score --grasp G.json --task T.toml [--hand H] [--object O] [--json]`.
+//! `tendongrasp score --grasp G.json --task T.toml [--hand H] [--object O] [--metrics LIST]
+//! [--torque-scaling graspit|dexnet|q1] [--explain] [--json]`.
 
+use super::batch::{self, BatchArgs};
 use super::packages::PackageArgs;
 use super::passive::PassiveArgs;
 use super::solve::{describe, table};
@@ -9,10 +11,12 @@ use clap::Args;
 use serde_json::{json, Value};
 use std::path::{Path, PathBuf};
 use tendongrasp::grasp::{
-    actuator_names, detect_contacts, explain_zero, explicit_contact_warnings, explicit_contacts,
-    resolve, score, scores_json, GraspFile, MetricSettings, Scene, SceneContact, Score,
+    actuator_names, detect_contacts, direction_limits, explain_zero, explicit_contact_warnings,
+    explicit_contacts, metric_values, metrics_json, resolve, score, scores_json, ClassicSettings,
+    GraspFile, MetricName, MetricSettings, MetricValue, ObjectRadii, Scene, SceneContact, Score,
     DEFAULT_CONTACT_TOLERANCE,
 };
+use tendongrasp::metric::classic::TorqueScaling;
 use tendongrasp::numbers::Quantity;
 use tendongrasp::task::Task;
 
@@ -22,20 +26,20 @@ use tendongrasp::task::Task;
 pub struct GraspInput {
     /// The grasp file (JSON).
     #[arg(long)]
-    pub grasp: PathBuf,
+    pub grasp: Option<PathBuf>,
     /// Use this hand file instead of the grasp's.
     #[arg(long)]
-    hand: Option<PathBuf>,
+    pub hand: Option<PathBuf>,
     /// Use this object file instead of the grasp's.
     #[arg(long)]
-    object: Option<PathBuf>,
+    pub object: Option<PathBuf>,
     /// Contact detection tolerance (m): geoms this close to the object touch it.
     #[arg(long, default_value_t = DEFAULT_CONTACT_TOLERANCE)]
-    tolerance: f64,
+    pub tolerance: f64,
     #[command(flatten)]
-    passive: PassiveArgs,
+    pub passive: PassiveArgs,
     #[command(flatten)]
-    packages: PackageArgs,
+    pub packages: PackageArgs,
 }
 
 /// A grasp read by a command: the file, its scene, its contacts and the metric settings (the
@@ -48,9 +52,17 @@ pub struct LoadedGrasp {
 }
 
 impl GraspInput {
+    /// The grasp file (`--grasp`; an argument group of each command makes it required where
+    /// nothing replaces it).
+    pub fn path(&self) -> anyhow::Result<&Path> {
+        self.grasp
+            .as_deref()
+            .ok_or_else(|| anyhow::anyhow!("--grasp FILE is required"))
+    }
+
     /// The grasp file, its scene, its contacts (explicit or detected) and its settings.
     pub fn load(&self) -> anyhow::Result<LoadedGrasp> {
-        let path = &self.grasp;
+        let path = self.path()?;
         flags::non_negative("--tolerance", self.tolerance, Quantity::Length)?;
         let grasp = GraspFile::read(path)?;
         let scene = Scene::load_with(
@@ -89,16 +101,79 @@ impl GraspInput {
 }
 
 #[derive(Debug, Args)]
+#[command(group(clap::ArgGroup::new("grasps").required(true).args(["grasp", "batch"])))]
 pub struct ScoreArgs {
     #[command(flatten)]
     input: GraspInput,
+    #[command(flatten)]
+    batch: BatchArgs,
     /// The task: a TOML file or a preset (support, push_down, axes, sphere); default: the grasp
     /// file's `task`.
     #[arg(long)]
     task: Option<String>,
     /// Print JSON (the `solve` result plus `contacts` and `penetration`).
-    #[arg(long)]
+    #[arg(long, conflicts_with = "batch")]
     json: bool,
+    #[command(flatten)]
+    metrics: MetricArgs,
+    /// For each limiting task wrench: the saturated actuators, the contacts at their limits,
+    /// the loaded passive constraints and dα per newton of each binding actuator's force.
+    #[arg(long, conflicts_with = "batch")]
+    explain: bool,
+}
+
+/// The metrics a command reports beside Q (shared by `score` and `rank`).
+#[derive(Debug, Args)]
+pub struct MetricArgs {
+    /// Metrics to report, comma-separated: tendon, abstract, epsilon-l1, epsilon-linf, volume,
+    /// ellipsoid.
+    #[arg(long, value_name = "LIST")]
+    pub metrics: Option<String>,
+    /// How ε, volume and ellipsoid scale torques: graspit (about the centre of mass, divided
+    /// by the object's largest radius), dexnet (divided by the median moment arm) or q1
+    /// (about the contacts' centroid, divided by their mean radius).
+    #[arg(long, default_value = "graspit", value_name = "NAME")]
+    pub torque_scaling: String,
+    /// The abstract model's largest normal force per contact (N; the paper's 13.94 N).
+    #[arg(long, default_value_t = 13.94)]
+    pub normal_force: f64,
+}
+
+impl MetricArgs {
+    /// The metrics asked for (default `tendon`) and the classic settings.
+    pub fn resolve(&self) -> anyhow::Result<(Vec<MetricName>, ClassicSettings)> {
+        flags::positive("--normal-force", self.normal_force, Quantity::Force)?;
+        let names = MetricName::parse_list(self.metrics.as_deref().unwrap_or("tendon"))
+            .map_err(|e| anyhow::anyhow!("--metrics: {e}"))?;
+        let scaling = TorqueScaling::from_name(&self.torque_scaling).ok_or_else(|| {
+            anyhow::anyhow!(
+                "--torque-scaling: unknown scaling `{}`: use graspit, dexnet or q1",
+                self.torque_scaling
+            )
+        })?;
+        Ok((
+            names,
+            ClassicSettings {
+                scaling,
+                normal_force: self.normal_force,
+            },
+        ))
+    }
+}
+
+/// The metrics as text lines, one per metric: name, value and the reason of a 0 or missing one.
+pub fn metrics_text(values: &[MetricValue]) -> String {
+    let mut out = String::new();
+    for v in values {
+        let value = v.value.map_or("-".to_string(), |x| format!("{x:.6}"));
+        let why = v
+            .reason
+            .as_ref()
+            .map(|r| format!("  ({r})"))
+            .unwrap_or_default();
+        out += &format!("  {:<13} {value:>12}{why}\n", v.name.name());
+    }
+    out
 }
 
 /// The task of a command on a grasp: `--task` (a TOML file or a preset) when given, else the
@@ -124,13 +199,23 @@ pub fn grasp_task(flag: Option<&str>, grasp: &GraspFile, path: &Path) -> anyhow:
 }
 
 pub fn run(args: ScoreArgs) -> anyhow::Result<()> {
+    let (names, classic) = args.metrics.resolve()?;
+    if args.batch.batch.is_some() {
+        return batch::run(
+            &args.batch,
+            &args.input,
+            args.task.as_deref(),
+            names,
+            classic,
+        );
+    }
     let LoadedGrasp {
         grasp,
         scene,
         contacts,
         settings,
     } = args.input.load()?;
-    let path = &args.input.grasp;
+    let path = args.input.path()?;
     let task = grasp_task(args.task.as_deref(), &grasp, path)?;
     let context = || path.display().to_string();
     let result = score(&scene, contacts, &settings, &task).with_context(context)?;
@@ -139,6 +224,20 @@ pub fn run(args: ScoreArgs) -> anyhow::Result<()> {
             explain_zero(&scene, &result, &settings, i).with_context(context)?
         }
         _ => None,
+    };
+    let radii = ObjectRadii::of(&scene.world);
+    let values = metric_values(&scene, &result, &settings, &radii, &classic, &names);
+    let limits = if args.explain {
+        limiting_directions(&result)
+            .into_iter()
+            .map(|i| direction_limits(&scene, &result, i, &format!("task wrench {i}")))
+            .collect::<Result<Vec<_>, _>>()
+            .with_context(context)?
+            .into_iter()
+            .flatten()
+            .collect()
+    } else {
+        Vec::new()
     };
     let ik_residual = grasp
         .scores
@@ -155,14 +254,46 @@ pub fn run(args: ScoreArgs) -> anyhow::Result<()> {
         );
         v["ik_residual"] = json!(ik_residual);
         v["explanation"] = json!(explanation);
+        v["metrics"] = metrics_json(&scene, &result, &radii, &classic, &values);
+        if args.explain {
+            v["limits"] = json!(limits);
+        }
         println!("{}", serde_json::to_string_pretty(&v)?);
     } else {
         print!("{}", report(path, &scene, &result, ik_residual));
         if let Some(e) = explanation {
             println!("why: {e}");
         }
+        if args.metrics.metrics.is_some() {
+            let reference = radii.reference(&scene, &result, classic.scaling).ok();
+            let how = reference.map_or(String::new(), |r| {
+                format!(
+                    " (torques divided by {:.4} m, {})",
+                    r.length,
+                    classic.scaling.name()
+                )
+            });
+            println!("\nmetrics{how}:\n{}", metrics_text(&values).trim_end());
+        }
+        for l in &limits {
+            println!("{}", l.sentence());
+        }
     }
     Ok(())
+}
+
+/// The task wrenches that attain Q (within 1e-9 relative), the limiting one first.
+fn limiting_directions(s: &Score) -> Vec<usize> {
+    let Some(q) = s.quality.quality else {
+        return Vec::new();
+    };
+    let mut out: Vec<usize> = s.quality.limiting_task.into_iter().collect();
+    for (i, d) in s.quality.directions.iter().enumerate() {
+        if d.ratio.is_some_and(|r| r <= q + 1e-9 * q.abs().max(1.0)) && !out.contains(&i) {
+            out.push(i);
+        }
+    }
+    out
 }
 
 fn report(path: &Path, scene: &Scene, s: &Score, ik_residual: Option<f64>) -> String {

@@ -19,6 +19,7 @@
 //! the result's buffers, for searches).
 
 mod clarabel_backend;
+pub mod classic;
 mod contact;
 mod error;
 mod friction;
