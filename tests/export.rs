@@ -220,6 +220,21 @@ fn export_refuses_bad_outputs_and_inputs() {
     );
     let out_arg = dir.join("s.xml");
     let out_arg = out_arg.to_str().unwrap();
+    // Two outputs on one file that does not exist yet: refused before either is written.
+    let twice = dir.join("twice.glb");
+    fails(
+        &[
+            "export",
+            "--grasp",
+            grasp_arg,
+            "--dexgraspbench",
+            twice.to_str().unwrap(),
+            "--gltf",
+            twice.to_str().unwrap(),
+        ],
+        &["twice.glb", "--dexgraspbench"],
+    );
+    assert!(!twice.exists());
     for (flag, value) in [
         ("--servo-kp", "0"),
         ("--servo-kv", "-1"),

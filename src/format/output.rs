@@ -45,20 +45,34 @@ pub fn check_output(
     if std::fs::metadata(output).is_ok_and(|m| !m.is_file()) {
         return Err(OutputError::NotAFile(output.to_path_buf()));
     }
-    if let Ok(out) = output.canonicalize() {
+    if let Some(out) = resolved(output) {
         for (role, input) in inputs {
-            if input.canonicalize().is_ok_and(|i| i == out) {
+            if resolved(input).is_some_and(|i| i == out) {
                 return Err(OutputError::IsInput {
                     output: output.to_path_buf(),
                     role: role.to_string(),
                 });
             }
         }
-        if !force {
-            return Err(OutputError::Exists(output.to_path_buf()));
-        }
+    }
+    if output.exists() && !force {
+        return Err(OutputError::Exists(output.to_path_buf()));
     }
     Ok(())
+}
+
+/// Where `path` is or would be: its canonical path, or for a file not written yet its
+/// folder's canonical path and its name (so two outputs of one command that are not written
+/// yet are told apart from each other as surely as from the inputs).
+fn resolved(path: &Path) -> Option<std::path::PathBuf> {
+    path.canonicalize().ok().or_else(|| {
+        let name = path.file_name()?;
+        let folder = match path.parent() {
+            Some(p) if !p.as_os_str().is_empty() => p,
+            _ => Path::new("."),
+        };
+        Some(folder.canonicalize().ok()?.join(name))
+    })
 }
 
 /// Writes `bytes` to `path` atomically (see the module's documentation). Refused when `path`
