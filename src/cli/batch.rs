@@ -96,18 +96,7 @@ pub fn run(
         hand: input.hand.clone(),
         object: input.object.clone(),
     };
-    let bar = ProgressBar::with_draw_target(
-        Some(entries.len() as u64),
-        if std::io::stderr().is_terminal() {
-            ProgressDrawTarget::stderr()
-        } else {
-            ProgressDrawTarget::hidden()
-        },
-    );
-    bar.set_style(
-        ProgressStyle::with_template("{bar:30} {pos}/{len} grasps, {per_sec} ({eta})")
-            .context("progress bar")?,
-    );
+    let bar = grasp_progress(entries.len())?;
     let start = Instant::now();
     let scores = score_set(&entries, &options, &|| bar.inc(1));
     bar.finish_and_clear();
@@ -126,4 +115,22 @@ pub fn run(
         entries.len() as f64 / seconds.max(1e-9)
     );
     Ok(())
+}
+
+/// A progress bar over `count` grasps on stderr (hidden where stderr is not a terminal),
+/// shared by the commands that score grasp sets.
+pub(super) fn grasp_progress(count: usize) -> anyhow::Result<ProgressBar> {
+    let bar = ProgressBar::with_draw_target(
+        Some(count as u64),
+        if std::io::stderr().is_terminal() {
+            ProgressDrawTarget::stderr()
+        } else {
+            ProgressDrawTarget::hidden()
+        },
+    );
+    bar.set_style(
+        ProgressStyle::with_template("{bar:30} {pos}/{len} grasps, {per_sec} ({eta})")
+            .context("progress bar")?,
+    );
+    Ok(bar)
 }

@@ -3,11 +3,8 @@
 
 use super::flags;
 use super::score::MetricArgs;
-use anyhow::Context;
 use clap::Args;
-use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
 use serde_json::{json, Value};
-use std::io::IsTerminal;
 use std::path::PathBuf;
 use tendongrasp::grasp::{
     read_grasp_set, score_set, GraspEntry, MetricName, SetOptions, DEFAULT_CONTACT_TOLERANCE,
@@ -101,18 +98,7 @@ pub fn run(args: RankArgs) -> anyhow::Result<()> {
         hand: args.hand.clone(),
         object: args.object.clone(),
     };
-    let bar = ProgressBar::with_draw_target(
-        Some(entries.len() as u64),
-        if std::io::stderr().is_terminal() {
-            ProgressDrawTarget::stderr()
-        } else {
-            ProgressDrawTarget::hidden()
-        },
-    );
-    bar.set_style(
-        ProgressStyle::with_template("{bar:30} {pos}/{len} grasps, {per_sec} ({eta})")
-            .context("progress bar")?,
-    );
+    let bar = super::batch::grasp_progress(entries.len())?;
     let scores = score_set(&entries, &options, &|| bar.inc(1));
     bar.finish_and_clear();
     // values[m][g]: metric m of grasp g.

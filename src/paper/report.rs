@@ -78,15 +78,7 @@ pub fn forces_svg(e: &HandExperiments) -> String {
         "Fig. {f}: extreme forces of the {} hand's fitted poses, μ = 0.8\nthe bottle's frame: y up along the bottle, z toward the hand, x away from the thumb",
         e.hand.name()
     );
-    bar_chart_svg(
-        ChartTitles {
-            title: &title,
-            x_axis: "direction of the force on the object",
-            y_axis: "force (N)",
-        },
-        &axis_labels(),
-        &series,
-    )
+    forces_chart(&title, &series)
 }
 
 /// The thumb-twist chart (Fig. 4 or 7): one series per twist angle.
@@ -112,14 +104,19 @@ pub fn twist_svg(e: &HandExperiments) -> String {
         e.hand.name(),
         e.twist_pose
     );
+    forces_chart(&title, &series)
+}
+
+/// A chart of extreme forces along the bottle's six axis directions.
+fn forces_chart(title: &str, series: &[BarSeries]) -> String {
     bar_chart_svg(
         ChartTitles {
-            title: &title,
+            title,
             x_axis: "direction of the force on the object",
             y_axis: "force (N)",
         },
         &axis_labels(),
-        &series,
+        series,
     )
 }
 
