@@ -13,7 +13,7 @@ use std::hint::black_box;
 use std::path::PathBuf;
 use tendongrasp::grasp::{detect_contacts, metric_problem, score, GraspFile, Scene};
 use tendongrasp::hand::HandState;
-use tendongrasp::ik::{fit, fit_in, FitOptions, FitWorkspace, Obstacle, Target};
+use tendongrasp::ik::{fit, fit_in, FitOptions, FitWorkspace, Target};
 use tendongrasp::metric::{direction_solver, evaluate_quality, Backend};
 use tendongrasp::task::{Preset, Task};
 
@@ -121,10 +121,7 @@ fn fitting(c: &mut Criterion) {
             (nudge * scene.base_pose, q)
         })
         .collect();
-    let obstacle = Obstacle {
-        shape: &scene.world.object,
-        pose: scene.world.object_pose,
-    };
+    let obstacle = scene.world.obstacle();
     let options = FitOptions::default();
     let met = starts
         .iter()

@@ -93,8 +93,16 @@ fn dexgraspnet_file(grasps: &[Vec<(String, f64)>], scale: f64) -> Vec<u8> {
     npy_bytes(&[grasps.len()], items)
 }
 
-fn import(format: &str, file: &Path, hand: &Path, out: &Path) -> Value {
-    let result = tendongrasp(&[
+/// `tendongrasp import --from FORMAT FILE --hand HAND --object bottle --out OUT` and `extra`.
+fn run_import(
+    format: &str,
+    file: &Path,
+    hand: &Path,
+    out: &Path,
+    extra: &[&str],
+) -> std::process::Output {
+    let object = bottle();
+    let mut args = vec![
         "import",
         "--from",
         format,
@@ -102,11 +110,16 @@ fn import(format: &str, file: &Path, hand: &Path, out: &Path) -> Value {
         "--hand",
         hand.to_str().unwrap(),
         "--object",
-        bottle().to_str().unwrap(),
+        object.to_str().unwrap(),
         "--out",
         out.to_str().unwrap(),
-        "--force",
-    ]);
+    ];
+    args.extend_from_slice(extra);
+    tendongrasp(&args)
+}
+
+fn import(format: &str, file: &Path, hand: &Path, out: &Path) -> Value {
+    let result = run_import(format, file, hand, out, &["--force"]);
     assert!(
         result.status.success(),
         "import failed: {}",
@@ -394,18 +407,7 @@ fn malformed_dataset_files_are_errors_naming_file_and_place() {
     let hand = bundled();
     let fails = |format: &str, file: &Path, words: &[&str]| {
         let out = dir.join("out.json");
-        let result = tendongrasp(&[
-            "import",
-            "--from",
-            format,
-            file.to_str().unwrap(),
-            "--hand",
-            hand.to_str().unwrap(),
-            "--object",
-            bottle().to_str().unwrap(),
-            "--out",
-            out.to_str().unwrap(),
-        ]);
+        let result = run_import(format, file, &hand, &out, &[]);
         let err = String::from_utf8_lossy(&result.stderr);
         assert_eq!(result.status.code(), Some(1), "{err}");
         assert!(

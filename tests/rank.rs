@@ -58,15 +58,22 @@ fn ties_share_their_mean_rank_and_missing_values_rank_last() {
     assert_eq!((moves[0].index, moves[0].from, moves[0].to), (0, 1.0, 3.0));
 }
 
-#[test]
-fn rank_orders_a_list_of_grasp_files_and_reports_kendall_tau() {
-    let dir = scratch_folder("rank");
+/// The bundled pinch with absolute hand and object paths and the support task, to stand in a
+/// grasp list anywhere.
+fn standalone_pinch() -> serde_json::Value {
     let root = env!("CARGO_MANIFEST_DIR");
     let grasp = std::fs::read_to_string(format!("{root}/grasps/shadow_pinch_bottle.json")).unwrap();
     let mut v: serde_json::Value = serde_json::from_str(&grasp).unwrap();
     v["hand"] = serde_json::json!(format!("{root}/hands/shadow_hand.xml"));
     v["object"] = serde_json::json!(format!("{root}/objects/bottle.obj"));
     v["task"] = serde_json::json!("support");
+    v
+}
+
+#[test]
+fn rank_orders_a_list_of_grasp_files_and_reports_kendall_tau() {
+    let dir = scratch_folder("rank");
+    let v = standalone_pinch();
     let mut other = v.clone();
     other["metric"]["friction"] = serde_json::json!(0.5);
     let list = serde_json::json!([v, other, "missing.json"]);
@@ -112,12 +119,7 @@ fn rank_orders_a_list_of_grasp_files_and_reports_kendall_tau() {
 #[test]
 fn batch_scoring_writes_one_line_per_grasp_in_order_and_reports_failures_on_their_line() {
     let dir = scratch_folder("batch");
-    let root = env!("CARGO_MANIFEST_DIR");
-    let grasp = std::fs::read_to_string(format!("{root}/grasps/shadow_pinch_bottle.json")).unwrap();
-    let mut v: serde_json::Value = serde_json::from_str(&grasp).unwrap();
-    v["hand"] = serde_json::json!(format!("{root}/hands/shadow_hand.xml"));
-    v["object"] = serde_json::json!(format!("{root}/objects/bottle.obj"));
-    v["task"] = serde_json::json!("support");
+    let v = standalone_pinch();
     let mut weaker = v.clone();
     weaker["metric"]["friction"] = serde_json::json!(0.5);
     let lines = format!("{v}\n{{\"hand\": 3}}\n\n{weaker}\n");
@@ -156,7 +158,10 @@ fn batch_scoring_writes_one_line_per_grasp_in_order_and_reports_failures_on_thei
     let single = tendongrasp(&[
         "score",
         "--grasp",
-        &format!("{root}/grasps/shadow_pinch_bottle.json"),
+        &format!(
+            "{}/grasps/shadow_pinch_bottle.json",
+            env!("CARGO_MANIFEST_DIR")
+        ),
         "--task",
         "support",
         "--json",

@@ -14,7 +14,7 @@ use tendongrasp::grasp::{
     DEFAULT_CONTACT_TOLERANCE,
 };
 use tendongrasp::hand::load_hand_with;
-use tendongrasp::ik::{fit, Fit, IkError, Obstacle};
+use tendongrasp::ik::{fit, Fit, IkError};
 use tendongrasp::numbers::Quantity;
 
 #[derive(Debug, Args)]
@@ -154,10 +154,7 @@ pub fn run(args: FitArgs) -> anyhow::Result<()> {
     spec.check_on_surface(&scene, &targets, args.tolerance)
         .map_err(in_targets)?;
     let (base, qpos) = spec.start(&mut scene, &targets).map_err(in_targets)?;
-    let obstacle = Obstacle {
-        shape: &scene.world.object,
-        pose: scene.world.object_pose,
-    };
+    let obstacle = scene.world.obstacle();
     let options = spec.options(&scene, &settings).map_err(in_targets)?;
     let result = match fit(
         &scene.world.hand,

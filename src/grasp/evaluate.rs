@@ -21,7 +21,7 @@ use super::scene::Scene;
 use super::targets::relative_path;
 use super::world::World;
 use crate::hand::Reaction;
-use crate::ik::{fit_in, FitOptions, FitWorkspace, IkError, Obstacle, Target};
+use crate::ik::{fit_in, FitOptions, FitWorkspace, IkError, Target};
 use crate::metric::Quality;
 use crate::task::Task;
 use nalgebra::{Isometry3, Vector6};
@@ -258,10 +258,7 @@ impl Workspace {
     /// workspace was made with.
     pub fn evaluate(&mut self, candidate: &Candidate, settings: &EvaluationSettings) -> Evaluation {
         let world = Arc::clone(&self.scene.world);
-        let obstacle = Obstacle {
-            shape: &world.object,
-            pose: world.object_pose,
-        };
+        let obstacle = world.obstacle();
         let fitted = fit_in(
             &mut self.fitting,
             &world.hand,

@@ -33,6 +33,14 @@ pub struct World {
 }
 
 impl World {
+    /// The object as the fit's obstacle: its shape at its pose in the scene.
+    pub fn obstacle(&self) -> crate::ik::Obstacle<'_> {
+        crate::ik::Obstacle {
+            shape: &self.object,
+            pose: self.object_pose,
+        }
+    }
+
     /// A world from a loaded hand and a mesh (already scaled), repaired and validated here.
     pub fn new(
         hand: HandModel,

@@ -12,7 +12,7 @@ use crate::grasp::{
     TargetsFile, World,
 };
 use crate::hand::{Pad, PadSource, PassiveSpec};
-use crate::ik::{fit, IkError, Obstacle};
+use crate::ik::{fit, IkError};
 use nalgebra::{Isometry3, Translation3, UnitQuaternion, Vector3};
 use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};
@@ -207,10 +207,7 @@ pub fn fit_targets(
         .start(&mut scene, &targets)
         .map_err(|e| e.to_string())?;
     let options = spec.options(&scene, settings).map_err(|e| e.to_string())?;
-    let obstacle = Obstacle {
-        shape: &scene.world.object,
-        pose: scene.world.object_pose,
-    };
+    let obstacle = scene.world.obstacle();
     let result = match fit(
         &scene.world.hand,
         &targets,
