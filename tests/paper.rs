@@ -237,3 +237,35 @@ fn the_pose_files_score_to_their_recorded_quality() {
         assert!((got - want).abs() < 1e-9, "{name}: {got} against {want}");
     }
 }
+
+/// Figure 9's thumbless grasp may touch the Shadow thumb's base: a sphere about the THJ5 axis,
+/// so a normal force on it loads no joint (nor does one on a finger's knuckle sphere, about its
+/// J4 axis). The thumb's phalanges (capsules off their joints' axes) and the palm (a box) do
+/// load theirs.
+#[test]
+fn only_the_shadow_thumb_base_is_borne_by_the_palm() {
+    use tendongrasp::paper::synthesis::loads_its_joints;
+    let hand = tendongrasp::hand::load_mjcf(&root().join("hands/shadow_hand.xml")).unwrap();
+    let body = |name: &str| {
+        hand.bodies
+            .iter()
+            .position(|b| b.name.as_deref() == Some(name))
+            .unwrap()
+    };
+    assert!(!loads_its_joints(&hand, body("rh_thbase")));
+    assert!(!loads_its_joints(&hand, body("rh_ffknuckle")));
+    for name in ["rh_thproximal", "rh_thmiddle", "rh_thdistal", "rh_palm"] {
+        assert!(loads_its_joints(&hand, body(name)), "{name}");
+    }
+}
+
+/// Fig. 9's findings on the synthesised spray-bottle grasps: the grasp without thumb contacts
+/// is the weakest, and with the thumb the palm-up grasp beats the palm-down one.
+#[test]
+fn the_figure_9_findings_hold() {
+    let out = scratch_folder("paper-fig9");
+    let figure = tendongrasp::paper::synthesis::figure9(&root(), &out).unwrap();
+    for f in figure.findings() {
+        assert_eq!(f.holds, Some(true), "{}: {}", f.claim, f.detail);
+    }
+}

@@ -143,6 +143,17 @@ pub struct Finding {
     pub detail: String,
 }
 
+impl Finding {
+    /// "holds", "contradicted" or "not computable".
+    pub fn verdict(&self) -> &'static str {
+        match self.holds {
+            Some(true) => "holds",
+            Some(false) => "contradicted",
+            None => "not computable",
+        }
+    }
+}
+
 /// The forces of the fitted poses among `keys`, with their keys; `None` when none is fitted.
 fn forces_of<'a>(
     e: &'a HandExperiments,
@@ -493,23 +504,20 @@ pub fn readme(results: &[HandExperiments], figure9: &super::synthesis::Synthesis
     if let [human, shadow] = results {
         md += "\n## The paper's findings on our models\n\n| finding | on our models | numbers |\n|---|---|---|\n";
         for f in findings(human, shadow) {
-            let verdict = match f.holds {
-                Some(true) => "holds",
-                Some(false) => "contradicted",
-                None => "not computable",
-            };
-            md += &format!("| {} | {verdict} | {} |\n", f.claim, f.detail);
+            md += &format!("| {} | {} | {} |\n", f.claim, f.verdict(), f.detail);
         }
     }
     md += &format!(
         "\n## Figure 9: multi-contact grasps of the spray bottle\n\n\
          The Shadow hand on `objects/spray_bottle.obj`, found by the synthesis library (`synth`'s search) \
          for task (a) with {} candidates per search and seed {}, keeping its 100 best: the best \
-         `power` grasp (the palm on the bottle, the fingers closed on it) whose thumb touches \
-         nothing, and the best `thumb+4` grasps with the palm facing up (+y) and down. The paper's \
-         three grasps had Q = 1.55 (no thumb), 24.3 (palm up) and 13.2 (palm down). On this \
-         bottle every power grasp found touches it with the thumb too: the thumb's base lies \
-         beside the palm, where the bottle rests.\n\n\
+         `power` grasp (the palm on the bottle, the fingers closed on it) whose thumb phalanges \
+         touch nothing, and the best `thumb+4` grasps with the palm facing up (+y) and down. The \
+         paper's three grasps had Q = 1.55 (no thumb), 24.3 (palm up) and 13.2 (palm down). The \
+         thumb's base (`rh_thbase`, a 26 mm sphere about the THJ5 axis standing 10.6 mm out of \
+         the palm's face) lies beside the palm where the bottle rests and touches it in every \
+         power grasp found; it counts as palm (the thenar eminence): a normal force on the sphere \
+         passes through the THJ5 axis and loads no thumb joint.\n\n\
          | grasp | type | Q (a) | palm normal (bottle frame) | pads in contact | grasp file |\n|---|---|---|---|---|---|\n",
         super::synthesis::SYNTHESIS_BUDGET,
         super::synthesis::SYNTHESIS_SEED
@@ -536,6 +544,10 @@ pub fn readme(results: &[HandExperiments], figure9: &super::synthesis::Synthesis
             }
             Err(reason) => md += &format!("| {label} | – | – | – | – | not found: {reason} |\n"),
         }
+    }
+    md += "\n| finding | on our models | numbers |\n|---|---|---|\n";
+    for f in figure9.findings() {
+        md += &format!("| {} | {} | {} |\n", f.claim, f.verdict(), f.detail);
     }
     md += DISCUSSION;
     md
