@@ -37,9 +37,16 @@ pub trait LeastSquares {
     /// Writes the residuals `r(x)`.
     fn residuals(&self, x: &DVector<f64>, residuals: &mut DVector<f64>);
 
-    /// Writes the Jacobian `∂r/∂x` (every entry, zeros included) at `x`, the point of the
-    /// last [`LeastSquares::residuals`] call (whose work it may reuse).
+    /// Writes the Jacobian `∂r/∂x` at `x`, the point of the last [`LeastSquares::residuals`]
+    /// call (whose work it may reuse): every entry of its first
+    /// [`LeastSquares::rows_in_use`] rows, zeros included (the solver reads no other row).
     fn jacobian(&self, x: &DVector<f64>, jacobian: &mut DMatrix<f64>);
+
+    /// How many leading rows the last [`LeastSquares::residuals`] call may have made non-zero:
+    /// the residuals past them are 0, and so are their Jacobian rows. All rows by default.
+    fn rows_in_use(&self) -> usize {
+        self.size().0
+    }
 
     /// Moves `x` into the feasible set.
     fn project(&self, x: &mut DVector<f64>);
@@ -76,6 +83,8 @@ pub struct LmBuffers {
     free: Vec<usize>,
     /// The rows from each seen column's first entry that is not zero to its last.
     spans: Vec<std::ops::Range<usize>>,
+    /// The rows of `J` in use at the current point (the others are zero and not read).
+    rows_in_use: usize,
 }
 
 impl Default for LmBuffers {
@@ -102,6 +111,7 @@ impl LmBuffers {
             seen: Vec::with_capacity(n),
             free: Vec::with_capacity(n),
             spans: Vec::with_capacity(n),
+            rows_in_use: m,
         }
     }
 
@@ -125,14 +135,15 @@ impl LmBuffers {
     /// `N = JᵀJ` and `g = Jᵀ r` at the current point, from the dot products of the columns
     /// of `J` that are not all zero (a fit's Jacobian has whole columns of zeros: the joints
     /// of the digits without a target), each pair once (`N` is symmetric), over the rows where
-    /// both columns have entries (a digit's joints move its own pad's rows only).
+    /// both columns have entries (a digit's joints move its own pad's rows only) among the
+    /// rows in use.
     fn normal_equations(&mut self) {
         let rows = self.j.nrows();
         let entries = self.j.as_slice();
         self.seen.clear();
         self.spans.clear();
         for c in 0..self.j.ncols() {
-            let column = &entries[c * rows..(c + 1) * rows];
+            let column = &entries[c * rows..c * rows + self.rows_in_use];
             if let Some(first) = column.iter().position(|&v| v != 0.0) {
                 let last = column.iter().rposition(|&v| v != 0.0).unwrap_or(first);
                 self.seen.push(c);
@@ -294,6 +305,7 @@ impl<O: LeastSquares> Solver<O, LmState> for LevenbergMarquardt {
             p.project(&mut b.x);
             p.residuals(&b.x, &mut b.r);
             p.jacobian(&b.x, &mut b.j);
+            b.rows_in_use = p.rows_in_use();
             Ok(())
         })?;
         let c = cost(&b.r);
@@ -342,6 +354,7 @@ impl<O: LeastSquares> Solver<O, LmState> for LevenbergMarquardt {
                 let ct = cost(&b.r_trial);
                 if ct < c {
                     p.jacobian(&b.trial, &mut b.j);
+                    b.rows_in_use = p.rows_in_use();
                 }
                 Ok(ct)
             })?;

@@ -28,7 +28,9 @@ use super::levenberg_marquardt::LeastSquares;
 use super::{FitOptions, Obstacle};
 use crate::hand::{HandModel, HandState, Inequality, JointKind};
 use crate::object::Collider;
-use nalgebra::{DMatrix, DVector, Isometry3, Matrix3, Translation3, UnitQuaternion, Vector3};
+use nalgebra::{
+    DMatrix, DVector, Isometry3, Matrix3, Point3, Translation3, UnitQuaternion, Vector3,
+};
 use std::cell::RefCell;
 
 /// Position weight (1/m): residuals in millimetres.
@@ -98,6 +100,15 @@ pub struct FitProblem<'a> {
     linearisation: RefCell<Linearisation>,
     /// The colliders' last queries, to skip those that stay clear.
     clearances: RefCell<ClearanceMemo>,
+    /// Each geom's pose (hand frame) at the last point evaluated, for the geoms of the
+    /// penetration rows and of the separated pairs (the others keep the identity).
+    geom_poses: RefCell<Vec<Isometry3<f64>>>,
+    /// The centres of their colliders' bounding spheres (hand frame) at that point.
+    sphere_centres: RefCell<Vec<Point3<f64>>>,
+    /// The radii of the geoms' colliders' bounding spheres (0 without a collider).
+    sphere_radii: Vec<f64>,
+    /// The geoms whose poses are needed, once each.
+    posed_geoms: Vec<usize>,
 }
 
 impl<'a> FitProblem<'a> {
@@ -161,6 +172,13 @@ impl<'a> FitProblem<'a> {
             .filter(|&[a, b]| model.colliders[a].is_some() && model.colliders[b].is_some())
             .collect();
         let clearances = ClearanceMemo::new(colliders.len());
+        let mut posed_geoms: Vec<usize> = colliders
+            .iter()
+            .map(|&(g, _)| g)
+            .chain(separated.iter().flatten().copied())
+            .collect();
+        posed_geoms.sort_unstable();
+        posed_geoms.dedup();
         let colliders_and_pairs = colliders.len() + separated.len();
         FitProblem {
             model,
@@ -179,6 +197,14 @@ impl<'a> FitProblem<'a> {
             upper,
             state: RefCell::new(state),
             clearances: RefCell::new(clearances),
+            geom_poses: RefCell::new(vec![Isometry3::identity(); model.geoms.len()]),
+            sphere_centres: RefCell::new(vec![Point3::origin(); model.geoms.len()]),
+            sphere_radii: model
+                .colliders
+                .iter()
+                .map(|c| c.as_ref().map_or(0.0, |c| c.bounding_sphere().1))
+                .collect(),
+            posed_geoms,
             linearisation: RefCell::new(Linearisation {
                 base: start_base,
                 rows: Vec::with_capacity(colliders_and_pairs),
@@ -280,12 +306,20 @@ impl<'a> FitProblem<'a> {
         // rest stay zero: the cost and the normal equations do not depend on the rows' order,
         // and the solver's work on the Jacobian shrinks to the rows in use).
         let mut next_row = 6 * self.targets.len();
+        let mut geom_poses = self.geom_poses.borrow_mut();
+        let mut sphere_centres = self.sphere_centres.borrow_mut();
+        for &g in &self.posed_geoms {
+            geom_poses[g] = state.geom_pose(self.model, g);
+            if let Some(collider) = &self.model.colliders[g] {
+                sphere_centres[g] = geom_poses[g] * collider.bounding_sphere().0;
+            }
+        }
         if let Some(obstacle) = &self.obstacle {
             let to_object = obstacle.pose.inverse() * base;
             let mut clearances = self.clearances.borrow_mut();
             for (k, (g, collider)) in self.colliders.iter().enumerate() {
                 let geom = &self.model.geoms[*g];
-                let pose = to_object * state.geom_pose(self.model, *g);
+                let pose = to_object * geom_poses[*g];
                 // Exact from the slack on: a shallower depth costs nothing.
                 let floor = self.penetration_slack;
                 let Some(deepest) = clearances.deepest(k, obstacle.shape, collider, &pose, floor)
@@ -309,11 +343,14 @@ impl<'a> FitProblem<'a> {
             let (Some(ca), Some(cb)) = (&self.model.colliders[a], &self.model.colliders[b]) else {
                 continue;
             };
-            let (pa, pb) = (
-                state.geom_pose(self.model, a),
-                state.geom_pose(self.model, b),
-            );
-            let Some(c) = ca.contact_with(&pa, cb, &pb, 0.0) else {
+            // Apart by their bounding spheres (the test `contact_with` starts with, on the
+            // same numbers): no query.
+            let gap = (sphere_centres[a] - sphere_centres[b]).norm()
+                - (self.sphere_radii[a] + self.sphere_radii[b]);
+            if gap > 0.0 || gap.is_nan() {
+                continue;
+            }
+            let Some(c) = ca.contact_with(&geom_poses[a], cb, &geom_poses[b], 0.0) else {
                 continue;
             };
             let excess = -c.distance - self.penetration_slack;
@@ -335,7 +372,11 @@ impl<'a> FitProblem<'a> {
     fn write_jacobian(&self, x: &DVector<f64>, j: &mut DMatrix<f64>) {
         let state = self.state.borrow();
         let linearisation = self.linearisation.borrow();
-        j.fill(0.0);
+        // Only the rows in use are read (`LeastSquares::jacobian`).
+        let (rows, in_use) = (j.nrows(), 6 * self.targets.len() + linearisation.rows.len());
+        for column in j.as_mut_slice().chunks_exact_mut(rows) {
+            column[..in_use].fill(0.0);
+        }
         let rotation = linearisation.base.rotation;
         let lj = if self.free_base {
             left_jacobian(&Vector3::new(x[3], x[4], x[5]))
@@ -464,6 +505,10 @@ impl LeastSquares for FitProblem<'_> {
 
     fn jacobian(&self, x: &DVector<f64>, j: &mut DMatrix<f64>) {
         self.write_jacobian(x, j);
+    }
+
+    fn rows_in_use(&self) -> usize {
+        6 * self.targets.len() + self.linearisation.borrow().rows.len()
     }
 
     fn bounds(&self, lower: &mut DVector<f64>, upper: &mut DVector<f64>) {
