@@ -1,6 +1,7 @@
 //! One IK fit (thumb + 2 fingers of the bundled Shadow hand, and all five digits' distal pads,
 //! from a sampled start, against the bundled bottle, in a workspace reused from fit to fit as a
-//! search chain's) and one full
+//! search chain's; the 5-digit fit also as a search runs it, with its tolerances, its limit of
+//! 100 iterations and the hand's self-collision pairs kept apart) and one full
 //! `score` of the bundled pinch (contact detection from the geometry + Q over 12 task
 //! wrenches), per call. The baseline in the same run is the metric
 //! alone on the same grasp's problem (contacts given), so the ratio shows what detection and
@@ -12,7 +13,9 @@ use rand::{RngExt, SeedableRng};
 use rand_chacha::ChaCha8Rng;
 use std::hint::black_box;
 use std::path::PathBuf;
-use tendongrasp::grasp::{detect_contacts, metric_problem, score, GraspFile, Scene};
+use tendongrasp::grasp::{
+    detect_contacts, metric_problem, score, EvaluationSettings, GraspFile, MetricSettings, Scene,
+};
 use tendongrasp::ik::{fit, fit_in, FitOptions, FitWorkspace, Target};
 use tendongrasp::metric::{direction_solver, evaluate_quality, Backend};
 use tendongrasp::task::{Preset, Task};
@@ -136,14 +139,34 @@ fn fitting(c: &mut Criterion) {
         "rf_distal_pad",
         "lf_distal_pad",
     ];
-    for (name, pads) in [
-        ("grasp/shadow_ik_fit_thumb_and_2_fingers", &three[..]),
-        ("grasp/shadow_ik_fit_5_digits", &five[..]),
+    // The fit as a search runs it: its tolerances and iteration limit, the hand's own
+    // inequalities and its self-collision pairs kept apart.
+    let search = FitOptions {
+        separated_pairs: model.self_collision_pairs(),
+        ..EvaluationSettings::search(
+            MetricSettings::default(),
+            1e-3,
+            model.passive.inequalities.clone(),
+        )
+        .fit
+    };
+    for (name, pads, options) in [
+        (
+            "grasp/shadow_ik_fit_thumb_and_2_fingers",
+            &three[..],
+            &options,
+        ),
+        ("grasp/shadow_ik_fit_5_digits", &five[..], &options),
+        (
+            "grasp/shadow_ik_fit_5_digits_as_searched",
+            &five[..],
+            &search,
+        ),
     ] {
         let (targets, starts) = pinch_targets_and_starts(&scene, pads);
         let met = starts
             .iter()
-            .filter(|(b, q)| fit(model, &targets, *b, q, Some(obstacle), &options).is_ok())
+            .filter(|(b, q)| fit(model, &targets, *b, q, Some(obstacle), options).is_ok())
             .count();
         eprintln!(
             "IK, {} pads: {met} of {} sampled starts meet the targets",
@@ -164,7 +187,7 @@ fn fitting(c: &mut Criterion) {
                     *base,
                     q,
                     Some(obstacle),
-                    &options,
+                    options,
                 );
                 black_box(fitted.is_ok())
             })
