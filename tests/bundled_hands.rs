@@ -591,3 +591,62 @@ fn the_human_thumb_pad_presses_inside_its_friction_cone() {
         );
     }
 }
+
+/// MyoHand's thumb (the reference folder's `myo_sim/hand/myohand.xml`, from the MoBL-ARMS
+/// model: five thumb muscles, EPL, EPB, FPL, APL and OP, whose moment arms over its four joints
+/// change with posture along their tendon paths; no adductor, short flexor or short abductor)
+/// presses its tip (`THtip`) along the tip's palmar direction (its motion under IP flexion),
+/// the wrist and forearm held rigid, with 0 N at the key posture of Valero-Cuevas et al. 2003
+/// (CMC 30° flexion, MP 17°, IP 23°), as our human thumb does, but with 8.1 N with the CMC
+/// extended 20°, the MP straight and the IP at 10°: of 81 postures (CMC abduction 0/20/40°,
+/// CMC flexion −20/0/30°, MP 0/17/40°, IP 10/23/50°) 23 press, up to 15.2 N, most of them with
+/// the CMC extended. Checked independently with MuJoCo 3.3.3's moment arms and Jacobians and
+/// SciPy's LP (8.08 N and 0 N).
+#[test]
+fn myohands_thumb_presses_its_tip_along_its_normal_only_with_the_cmc_extended() {
+    let path = PathBuf::from(env!("CARGO_MANIFEST_DIR"))
+        .join("../shared/reference/myo_sim/hand/myohand.xml");
+    if !path.is_file() {
+        eprintln!("skipped: {} is absent", path.display());
+        return;
+    }
+    let model = load_mjcf(&path).unwrap();
+    let tip = site(&model, "THtip");
+    let body = model.sites[tip].body;
+    let body_name = model.bodies[body].name.clone().unwrap();
+    let ip = model.joint("ip_flexion").unwrap();
+    let push = |abduction: f64, cmc: f64, mp: f64, ip_angle: f64| {
+        let posture = [
+            ("cmc_abduction", abduction),
+            ("cmc_flexion", cmc),
+            ("mp_flexion", mp),
+            ("ip_flexion", ip_angle),
+        ];
+        let mut state = HandState::new(&model);
+        for (joint, degrees) in posture {
+            state
+                .set_joint(&model, joint, f64::to_radians(degrees))
+                .unwrap();
+        }
+        state.forward(&model);
+        let mut rows = [Vec::new(), Vec::new(), Vec::new()];
+        state.point_jacobian(&model, body, &state.site_pos[tip], &mut rows);
+        let dof = model.joints[ip].dof_address;
+        let palmar = Vector3::new(rows[0][dof], rows[1][dof], rows[2][dof]).normalize();
+        tip_force_with_rigid(
+            &model,
+            &posture,
+            &body_name,
+            "THtip",
+            state.body_quat[body].inverse() * palmar,
+            &["pro_sup", "deviation", "flexion"],
+        )
+    };
+    let key = push(0.0, 30.0, 17.0, 23.0);
+    assert!(key.abs() < 1e-6, "key posture: {key} N");
+    let extended = push(0.0, -20.0, 0.0, 10.0);
+    assert!(
+        (extended / 8.08 - 1.0).abs() < 2e-3,
+        "CMC extended: {extended} N"
+    );
+}
