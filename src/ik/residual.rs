@@ -367,13 +367,19 @@ impl<'a> FitProblem<'a> {
         }
     }
 
+    /// The rows the last [`FitProblem::write_residuals`] may have made non-zero: the targets',
+    /// then the penetration and overlap rows of `linearisation`.
+    fn rows_written(&self, linearisation: &Linearisation) -> usize {
+        6 * self.targets.len() + linearisation.rows.len()
+    }
+
     /// The Jacobian at `x`, the point of the last [`FitProblem::write_residuals`], written
     /// into `j` (of [`FitProblem::residual_count`] rows).
     fn write_jacobian(&self, x: &DVector<f64>, j: &mut DMatrix<f64>) {
         let state = self.state.borrow();
         let linearisation = self.linearisation.borrow();
         // Only the rows in use are read (`LeastSquares::jacobian`).
-        let (rows, in_use) = (j.nrows(), 6 * self.targets.len() + linearisation.rows.len());
+        let (rows, in_use) = (j.nrows(), self.rows_written(&linearisation));
         for column in j.as_mut_slice().chunks_exact_mut(rows) {
             column[..in_use].fill(0.0);
         }
@@ -508,7 +514,7 @@ impl LeastSquares for FitProblem<'_> {
     }
 
     fn rows_in_use(&self) -> usize {
-        6 * self.targets.len() + self.linearisation.borrow().rows.len()
+        self.rows_written(&self.linearisation.borrow())
     }
 
     fn bounds(&self, lower: &mut DVector<f64>, upper: &mut DVector<f64>) {
